@@ -169,7 +169,9 @@ def test_airborne_tail_strike_uses_the_extended_gear():
 
 @pytest.mark.parametrize("method", [KERNEL, REFERENCE])
 def test_airborne_tail_height_column_is_extended_gear(method):
-    """Whole take-off: in the air ``tail_height`` = rigid-gear tail height + e, on the runway not."""
+    """Whole take-off: in the air ``tail_height`` = rigid-gear tail height + e; on the runway + the
+    extension under the main-gear load, e_max (1 − R_main / R_static) (linear strut, both end
+    points the published compressed / extended gear), so the tail point does not jump at lift-off."""
     p = _a320()
     gear = p.airplane.gear
     tr = simulate_takeoff(p.airplane, p.env, p.pilot, p.procedure, replace(p.settings, method=method))
@@ -179,7 +181,16 @@ def test_airborne_tail_height_column_is_extended_gear(method):
     air = (f["phase"] == "air").to_numpy()
     assert air.any() and (~air).any()
     assert np.allclose(f["tail_height"].to_numpy()[air], rigid[air] + gear.strut_extension, atol=1e-9)
-    assert np.allclose(f["tail_height"].to_numpy()[~air], rigid[~air], atol=1e-9)
+    a = p.airplane
+    share = gear.nose_arm / (gear.nose_arm + gear.dc)  # static main-gear share of the reaction
+    r_main = np.where(f["phase"] == "rotation", f["RN"], share * f["RN"])
+    e = gear.strut_extension * np.clip(1.0 - r_main / (a.weight * share), 0.0, 1.0)
+    assert np.allclose(f["tail_height"].to_numpy()[~air], rigid[~air] + e[~air], atol=1e-6)
+    assert e[~air][0] == pytest.approx(0.0, abs=0.05 * gear.strut_extension)  # near static at brake release
+    # the lift-off row (still on the main gear, R_main = 0) has the extended-gear tail height
+    lof = f[f["event"] == "liftoff"].iloc[0]
+    assert lof["phase"] == "rotation"
+    assert lof["tail_height"] == pytest.approx(gear.airborne_tail_height(lof["h_gear"], lof["theta"]), abs=1e-6)
 
 
 # ------------------------------------------------------------ 4. thrust line of the shipped cases
@@ -222,10 +233,7 @@ def test_rotation_speed_conditions_factors():
 
 
 @pytest.mark.parametrize("deflection_deg", [
-    pytest.param(None, marks=pytest.mark.xfail(strict=True, reason=(
-        "with the closed-loop pilot (case law) 25.107(e)(3) sets the A320 VR at 154 kt, 4 kt above the "
-        "type's 140-150 kt: rotated 5 kt early the pilot holds the protected attitude and the engine-out "
-        "distance grows; an open finding of the shipped A320 case"))),
+    None,
     12.0,
 ])
 def test_far25_minimum_vr_is_the_lowest_meeting_every_condition(deflection_deg):

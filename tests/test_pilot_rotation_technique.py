@@ -73,6 +73,59 @@ def test_rotation_rate_and_attitude_capture(name):
     assert f.tail_height.min() > 0.0
 
 
+def test_tail_strike_attitude_rises_with_the_strut_extension():
+    """θ_ts(e) = θ_ts + offset(e) puts the tail point, raised by e, exactly on the runway; for the
+    A320 stroke (0.43 m) it is the published extended-gear attitude, 13.5 deg ([Airbus-SafetyFirst-06])."""
+    from tocert.dynamics import kernel as K
+    from tocert.dynamics.kernel_pack import pack_airplane
+
+    p = problem("a320_200")
+    gear = p.airplane.gear
+    P = pack_airplane(p.airplane, p.env)
+    assert K.tail_strike_offset(0.0, P) == 0.0
+    for e in (0.1, gear.strut_extension, 1.0):
+        theta = gear.tail_strike_pitch + K.tail_strike_offset(e, P)
+        assert gear.tail_height(e, theta) == pytest.approx(0.0, abs=1e-12)
+    assert math.degrees(gear.tail_strike_pitch + K.tail_strike_offset(gear.strut_extension, P)) \
+        == pytest.approx(13.5, abs=0.1)
+    share = gear.nose_arm / (gear.nose_arm + gear.dc)
+    assert K.strut_extension(p.airplane.weight * share, P) == 0.0  # static: compressed
+    assert K.strut_extension(0.0, P) == pytest.approx(gear.strut_extension)  # unloaded: extended
+    assert K.strut_extension(0.5 * p.airplane.weight * share, P) == pytest.approx(0.5 * gear.strut_extension)
+
+
+@pytest.mark.parametrize("method", ["DOP853", "solve_ivp"])
+def test_early_rotation_protection_follows_the_strut(method):
+    """Rotated 20 kt early with a 0.5 deg margin, the pilot's attitude on the main gear passes the
+    compressed-gear limit as the wing unloads the gear, never the limit at the current extension, and
+    the tail clears; rotated at 5 deg/s toward a limit 5 deg above the tail-strike attitude the
+    take-off ends in a tail strike (just after lift-off) above the compressed-gear tail-strike
+    attitude, where the tail-height column (same geometry) reaches the runway."""
+    from tocert.dynamics import kernel as K
+    from tocert.dynamics.kernel_pack import pack_airplane
+
+    p = problem("a320_200")
+    gear = p.airplane.gear
+    law = replace(p.pilot, attitude_limit=gear.tail_strike_pitch - math.radians(0.5))
+    P = pack_airplane(p.airplane, p.env)
+    settings = replace(p.settings, output_interval=0.02, method=method)
+    proc = replace(p.procedure, rotation_speed=p.procedure.rotation_speed - 20 * KNOT)
+    tr = simulate_takeoff(p.airplane, p.env, law, proc, settings)
+    assert tr.completed
+    f = tr.frame
+    rot = f[f.phase == "rotation"]
+    lim = np.array([law.attitude_limit + K.tail_strike_offset(K.strut_extension(rn, P), P) for rn in rot.RN])
+    assert rot.theta.max() > law.attitude_limit  # above the compressed-gear protection ...
+    assert (rot.theta.to_numpy() <= lim + 1e-3).all()  # ... not above the one at the extension
+    assert f.tail_height.min() > 0.0
+    over = replace(law, attitude_limit=gear.tail_strike_pitch + math.radians(5.0), pitch_rate=math.radians(5.0))
+    ts = simulate_takeoff(p.airplane, p.env, over, proc, settings)
+    assert ts.outcome == "tail_strike"
+    assert ts.value_at("tail_strike", "tail_height") == pytest.approx(0.0, abs=0.01)
+    assert ts.value_at("tail_strike", "theta") > gear.tail_strike_pitch + 0.5 * K.tail_strike_offset(
+        gear.strut_extension, P)  # struck with the strut (nearly) extended, not at the compressed-gear attitude
+
+
 @pytest.mark.parametrize("name", ANALYTIC)
 @pytest.mark.parametrize("oei", [False, True])
 def test_speed_hold_after_liftoff(name, oei):

@@ -81,7 +81,7 @@ def a320():
     raw["analyses"] = ["takeoff_aeo"]
     # VR as a ratio of VS1g (the derived path recomputes it), not the case's FAR 25.107(e) search
     raw["pilot"].pop("rotation_speed_schedule", None)
-    raw["pilot"]["rotation_speed_ratio"] = 1.10
+    raw["pilot"]["rotation_speed_ratio"] = 1.13  # about the determined VR (145.5 kt = 1.13 VS1g)
     return case_from_dict(raw, name=str(case.path), path=case.path)
 
 

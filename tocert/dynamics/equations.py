@@ -173,7 +173,20 @@ class EquationsOfMotion:
             if math.isinf(seg.t_vr):
                 return 0.0, False, 0.0
             engine_out = seg.engines_operating < self.airplane.engines.count
-            return command(t - seg.t_vr, y, seg.events, engine_out, self.vw), False, 0.0
+            t_rel, e_max = t - seg.t_vr, self._P[K.P_STRUT]
+            if seg.phase == AIR:  # strut extended
+                return command(t_rel, y, seg.events, engine_out, self.vw, K.tail_strike_offset(e_max, self._P)), \
+                    False, 0.0
+            de = command(t_rel, y, seg.events, engine_out, self.vw)
+            if seg.phase == ROTATION and e_max > 0.0:
+                # the limit at the strut extension under the main-gear load of this command (the
+                # kernel's one fixed-point pass, tocert.dynamics.kernel.rotation_command)
+                yy = np.asarray(y, dtype=float)
+                _Fx, Fz, M, *_ = K.forces(t, yy, s, self._P, de, False, 0.0)
+                rn = K.rotation_reaction(yy, Fz, M, seg.friction, self._P)[1]
+                offset = K.tail_strike_offset(K.strut_extension(rn, self._P), self._P)
+                de = command(t_rel, y, seg.events, engine_out, self.vw, offset)
+            return de, False, 0.0
         de = self.pilot.deflection(t - seg.t_vr, seg.events)
         if seg.phase == AIR and self._attitude is not None:
             prescribed = self._attitude(t - seg.t_vr, seg.events)
@@ -256,6 +269,14 @@ class EquationsOfMotion:
         (the same balance as :meth:`nose_gear_reaction`, which has μ_m = μ_n), clipped to [0, R_N].
         """
         return K.ground_friction_force(u, rn, M, self.segment_array(seg), self._P)
+
+    def tail_strike_attitude_margin(self, t: float, y: Sequence[float] | np.ndarray, seg: Segment) -> float:
+        """θ − θ_ts(e) on the main gear [rad]: the attitude above the tail-strike attitude at the strut
+        extension e under the current main-gear load (:func:`tocert.dynamics.kernel.strut_extension`,
+        :func:`tocert.dynamics.kernel.tail_strike_offset`); the tail strikes when it reaches 0."""
+        rn = self.normal_reaction(t, y, seg)
+        offset = K.tail_strike_offset(K.strut_extension(rn, self._P), self._P)
+        return float(y[4]) - self.airplane.gear.tail_strike_pitch - offset
 
     def normal_reaction(self, t: float, y: Sequence[float] | np.ndarray, seg: Segment) -> float:
         """Total normal reaction of the runway [N] (0 in the air)."""

@@ -302,6 +302,41 @@ def tail_height(gear_height, theta, P):
     return gear_height + P[P_TAIL_PT] * math.cos(theta) - P[P_TAIL_ARM] * math.sin(theta)
 
 
+@_inline
+def strut_extension(rn_main, P):
+    """Main-gear strut extension e [m] under the main-gear load ``rn_main`` [N] (linear spring).
+
+    .. math:: e = e_{max}\\,\\mathrm{clip}\\left(1 - \\frac{R_{main}}{R_{static}}, 0, 1\\right), \\qquad
+              R_{static} = W\\cos\\phi\\,\\frac{l_n}{l_n + d_c}
+
+    The end points are the compressed (static) and extended (unloaded) gear of the published
+    tail-strike attitudes ([Airbus-SafetyFirst-06]: 11.7° / 13.5° for the A320); the linear law
+    between them is the kinematic model of :func:`tocert.performance.clearance.reference_height`
+    (a real oleo is stiffer near full extension). Not part of the dynamics: the CG height of eqs
+    2.13-2.14 [Bianchi-MSc] stays that of the rigid gear; only the tail-strike geometry uses e.
+    """
+    e_max = P[P_STRUT]
+    if e_max <= 0.0:
+        return 0.0
+    r_static = P[P_W] * P[P_COSPHI] * P[P_LN] / (P[P_LN] + P[P_DC])
+    return e_max * min(max(1.0 - rn_main / r_static, 0.0), 1.0)
+
+
+@_inline
+def tail_strike_offset(e, P):
+    """Rise of the tail-strike attitude [rad] when the body rides e [m] above the compressed gear.
+
+    The tail point (ξ aft, ζ above the gear contact) touches when e + ζ cos θ − ξ sin θ = 0 (§5.1
+    [Bianchi-MSc] with the strut extension): θ_ts(e) = arccos(−e / r) − atan2(ξ, ζ), r = √(ξ² + ζ²),
+    so θ_ts(0) = atan(ζ/ξ) and the offset θ_ts(e) − θ_ts(0) = arccos(−e / r) − π/2.
+    """
+    if e <= 0.0:
+        return 0.0
+    xi, zeta = P[P_TAIL_ARM], P[P_TAIL_PT]
+    r = math.sqrt(xi * xi + zeta * zeta)
+    return math.acos(min(max(-e / r, -1.0), 1.0)) - 0.5 * math.pi
+
+
 @_jit
 def speed_lapse(mach, lapse1, lapse2):
     """Take-off thrust ratio T/T0 of a two-shaft turbofan against Mach (Bartel & Young 2008, after [Torenbeek1976]).
@@ -583,10 +618,11 @@ def rotation_integral(t, LP):
 
 
 @_inline
-def rotation_reference(t, t_rot, LP):
-    """(θ_ref, q_ref) of the rotation technique on the runway after the nose-gear unload."""
+def rotation_reference(t, t_rot, lim, LP):
+    """(θ_ref, q_ref) of the rotation technique on the runway after the nose-gear unload, toward the
+    attitude limit ``lim`` [rad] (θ_lim plus the strut's rise of the tail-strike attitude)."""
     s = rotation_integral(t, LP) - rotation_integral(t_rot, LP)
-    lim, b = LP[LR_THLIM], rotation_band(LP)
+    b = rotation_band(LP)
     if s >= lim + b:
         return lim, 0.0
     q = LP[LR_Q] * min(max(t, 0.0) / LP[LP_RAMP], 1.0)
@@ -643,10 +679,20 @@ def rotation_command(t, y, seg, P, LP):
     bias = rotation_pull(t_rot, LP) - kq * LP[LR_Q] * min(max(t_rot, 0.0) / LP[LP_RAMP], 1.0)
     t_lof = seg[S_TLOF]
     if math.isnan(t_lof):
-        th_ref, q_ref = rotation_reference(t, t_rot, LP)
+        lim = LP[LR_THLIM]
+        th_ref, q_ref = rotation_reference(t, t_rot, lim, LP)
+        if seg[S_PHASE] == ROTATION and P[P_STRUT] > 0.0:
+            # the tail-strike attitude rises as the wing unloads the main gear (the strut extends):
+            # the limit at this state, from the main-gear load under the command toward the
+            # compressed-gear limit (one fixed-point pass; the elevator's lift is a few per cent)
+            de0 = min(max(bias + kq * (q_ref - omega) + kt * (th_ref - theta), LP[LR_DMIN]), LP[LR_DMAX])
+            _Fx, Fz, M, _L, _D, _T, _CL, _CD, _a, _g, _v, _de = forces(t, y, seg, P, de0, False, 0.0)
+            rn = rotation_reaction(y, Fz, M, seg[S_MU], P)[1]
+            lim += tail_strike_offset(strut_extension(rn, P), P)
+            th_ref, q_ref = rotation_reference(t, t_rot, lim, LP)
     else:
         engine_out = seg[S_ENG] < P[P_NENG]
-        th_g, q_g = rotation_reference(t_lof, t_rot, LP)
+        th_g, q_g = rotation_reference(t_lof, t_rot, LP[LR_THLIM] + tail_strike_offset(P[P_STRUT], P), LP)
         th_lof, q_lof = seg[S_TH0], seg[S_W0]
         bias += kq * (q_g - q_lof) + kt * (th_g - th_lof)
         tau = t - t_lof
@@ -663,7 +709,7 @@ def rotation_command(t, y, seg, P, LP):
         th_air = max(th_t + dth, min(th_lof, th_t))  # never below the lift-off attitude
         th_ref = (1.0 - w) * th_lof + w * th_air
         h_gear = y[1] - (LP[LR_HC] * math.cos(theta) + LP[LR_DC] * math.sin(theta))
-        th_ref = min(max(th_ref, 0.0), LP[LR_THLIM] + max(h_gear, 0.0) / LP[LR_TAIL])
+        th_ref = min(max(th_ref, 0.0), LP[LR_THLIM] + tail_strike_offset(P[P_STRUT], P) + max(h_gear, 0.0) / LP[LR_TAIL])
         q_ref = (1.0 - w) * q_lof + dw * (th_air - th_lof)
     de = bias + kq * (q_ref - omega) + kt * (th_ref - theta)
     return min(max(de, LP[LR_DMIN]), LP[LR_DMAX])
@@ -929,8 +975,15 @@ def outputs_with(t, y, seg, P, de, prescribed, omega_dot_p, row):
     # vertical load factor: non-gravitational force normal to the runway over W
     row[20] = (Fz + P[P_W] * P[P_COSPHI]) / P[P_W]
     row[21] = y[3] / y[2] if y[2] > 1e-6 else 0.0
-    # in the air the strut is extended: the body, and its tail point, ride e above the rigid-gear position
-    row[22] = tail_height(gear_height + (P[P_STRUT] if seg[S_PHASE] == AIR else 0.0), y[4], P)
+    # the strut extends as the main gear unloads (fully in the air): the body, and its tail point,
+    # ride e above the rigid-gear position
+    if seg[S_PHASE] == AIR:
+        e = P[P_STRUT]
+    elif seg[S_PHASE] == ROTATION:
+        e = strut_extension(rn, P)
+    else:
+        e = strut_extension(rn * P[P_LN] / (P[P_LN] + P[P_DC]), P)
+    row[22] = tail_height(gear_height + e, y[4], P)
 
 
 @_jit
@@ -960,8 +1013,6 @@ def event_value(code, t, y, seg, W, L, evp, scratch):
         return t - evp[code]
     if code == E_STOP:
         return y[2]
-    if code == E_TS_R:
-        return y[4] - P[P_TS_PITCH]
     if code == E_NGR:
         return y[4] + 1e-9
     if code in (E_SCREEN, E_GRC, E_TS_A):
@@ -978,7 +1029,10 @@ def event_value(code, t, y, seg, W, L, evp, scratch):
         return nose_gear_reaction(Fz, M, seg[S_MU], P)
     if code == E_LOF_G:
         return -Fz
-    return rotation_reaction(y, Fz, M, seg[S_MU], P)[1]  # E_LOF_R
+    rn = rotation_reaction(y, Fz, M, seg[S_MU], P)[1]
+    if code == E_TS_R:  # the tail-strike attitude at the strut extension under this main-gear load
+        return y[4] - P[P_TS_PITCH] - tail_strike_offset(strut_extension(rn, P), P)
+    return rn  # E_LOF_R
 
 
 # ================================================================================== DOP853

@@ -539,14 +539,15 @@ class RotationTechnique:
             de = min(de, d_c + self.max_rate * (t - t_c))
         return min(max(de, self.min_deflection), self.max_deflection)
 
-    def _ground_reference(self, t: float, t_rot: float) -> tuple[float, float]:
+    def _ground_reference(self, t: float, t_rot: float, attitude_offset: float = 0.0) -> tuple[float, float]:
         """(θ_ref, q_ref) after the nose-gear unload at ``t_rot`` (times since VR).
 
         θ_ref = s = Θ(t) − Θ(t_rot) up to θ_lim − b, then the smooth capture
-        θ_ref = s − (s − θ_lim + b)² / 4b, which reaches θ_lim with zero rate at s = θ_lim + b.
+        θ_ref = s − (s − θ_lim + b)² / 4b, which reaches θ_lim with zero rate at s = θ_lim + b;
+        θ_lim is :attr:`attitude_limit` plus ``attitude_offset`` (strut extension).
         """
         s = self.integral(t) - self.integral(t_rot)
-        lim, b = self.attitude_limit, self.capture_band
+        lim, b = self.attitude_limit + attitude_offset, self.capture_band
         if s >= lim + b:
             return lim, 0.0
         q = self.rate_command(t)
@@ -570,8 +571,14 @@ class RotationTechnique:
         return max(1.0, 1.875 * (abs(target - theta_lof) + SPEED_CORRECTION) / self.pitch_rate)
 
     def command(self, t: float, y: Any, events: Mapping[str, LawEvent], engine_out: bool,
-                headwind: float) -> float:
-        """Elevator command δe [rad] at ``t`` [s] since VR in state ``y`` (x, z, u, w, θ, ω)."""
+                headwind: float, attitude_offset: float = 0.0) -> float:
+        """Elevator command δe [rad] at ``t`` [s] since VR in state ``y`` (x, z, u, w, θ, ω).
+
+        ``attitude_offset`` [rad] raises the attitude limit by the rise of the tail-strike attitude
+        with the main-gear strut extension (:func:`tocert.dynamics.kernel.tail_strike_offset`): on
+        the main gear at the extension under the current load, in the air fully extended; the
+        equations of motion supply it (:meth:`tocert.dynamics.equations.EquationsOfMotion.forces`).
+        """
         theta, omega = y[4], y[5]
         rot = events.get(ROTATION_START)
         if rot is None:
@@ -580,9 +587,9 @@ class RotationTechnique:
         bias = self.pull(t_rot) - self.k_q * self.rate_command(t_rot)
         lof = events.get(LIFTOFF)
         if lof is None:
-            th_ref, q_ref = self._ground_reference(t, t_rot)
+            th_ref, q_ref = self._ground_reference(t, t_rot, attitude_offset)
         else:
-            th_g, q_g = self._ground_reference(lof.t, t_rot)
+            th_g, q_g = self._ground_reference(lof.t, t_rot, attitude_offset)
             th_lof, q_lof = lof.state[4], lof.state[5]
             # the reference restarts from the lift-off attitude and rate; the error it had is kept
             # in the bias, so that δe is continuous (the elevator that held the attitude)
@@ -601,7 +608,7 @@ class RotationTechnique:
             th_air = max(th_t + dth, min(th_lof, th_t))  # never below the lift-off attitude
             th_ref = (1.0 - w) * th_lof + w * th_air
             h_gear = y[1] - (self.cg_height * math.cos(theta) + self.cg_ahead * math.sin(theta))
-            th_ref = min(max(th_ref, 0.0), self.attitude_limit + max(h_gear, 0.0) / self.tail_arm)
+            th_ref = min(max(th_ref, 0.0), self.attitude_limit + attitude_offset + max(h_gear, 0.0) / self.tail_arm)
             q_ref = (1.0 - w) * q_lof + dw * (th_air - th_lof)
         de = bias + self.k_q * (q_ref - omega) + self.k_theta * (th_ref - theta)
         return min(max(de, self.min_deflection), self.max_deflection)

@@ -287,7 +287,8 @@ class _Run:
                 out.append(_event(lambda t, y: -eom.forces(t, y, seg)[1], direction=-1, name="liftoff"))
         elif seg.phase == ROTATION:
             out.append(_event(lambda t, y: eom.normal_reaction(t, y, seg), direction=-1, name="liftoff"))
-            out.append(_event(lambda t, y: y[4] - gear.tail_strike_pitch, direction=1, name="tail_strike"))
+            out.append(_event(lambda t, y: eom.tail_strike_attitude_margin(t, y, seg), direction=1,
+                              name="tail_strike"))  # strut extending as the main gear unloads
             out.append(_event(lambda t, y: y[4] + 1e-9, direction=-1, name="nose_gear_recontact"))
             if self.vef_tas is not None and "engine_failure" not in self.events:
                 out.append(_event(lambda t, y: y[2] + vw - self.vef_tas, direction=1, name="engine_failure"))

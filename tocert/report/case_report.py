@@ -40,7 +40,10 @@ FigureItem = tuple[str, str, Callable[[], Any]]
 
 #: limitations every report states; steps add their own (:func:`_assumptions`)
 ASSUMPTIONS = (
-    "Rigid airplane in the longitudinal plane; main-gear strut deflection neglected (eqs 2.13-2.14 [Bianchi-MSc]).",
+    "Rigid airplane in the longitudinal plane; the CG moves on the compressed-gear geometry (eqs 2.13-2.14 "
+    "[Bianchi-MSc]). Where a main-gear strut stroke is given, the tail-strike geometry (the pilot's attitude "
+    "protection, the tail-strike event, the tail clearance) rides on a linear strut extending with the "
+    "main-gear unloading, from the compressed to the extended gear.",
     "Coulomb friction with constant μ per phase (eq 2.2 [Bianchi-MSc]); thrust along the body axis.",
     "Speeds in FAR terms are calibrated airspeeds (CAS); the simulation integrates true and ground speeds.",
     "Distances are those of the main-gear contact point from brake release; the screen height is the "
