@@ -7,6 +7,7 @@ failing row is a finding of the suite, not a test failure.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import shutil
@@ -112,6 +113,9 @@ def test_simulation_rows_have_the_contract_keys_and_units(simulation_results) ->
             assert j["unit"] in SI_UNITS
             assert math.isfinite(row.expected) and math.isfinite(row.tocert), (ref_id, row.quantity)
             assert j["pass"] == (abs(j["deviation"]) <= j["tolerance"])
+            if row.case == "a320":  # the case reports find their airplane's rows by these
+                assert j["case_file"] == "a320_200.yaml" and j["airplane"] == "A320-200"
+                assert j["case_sha256"] == hashlib.sha256((ROOT / "cases" / "a320_200.yaml").read_bytes()).hexdigest()
 
 
 def test_dymos_row_is_the_documented_bfl(simulation_results) -> None:

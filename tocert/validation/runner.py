@@ -53,6 +53,11 @@ class Row:
     published: str
     justification: str
     note: str = ""
+    #: the case file the row was flown on (its name, "" for an inline case), its SHA-256 and the
+    #: airplane's name: a case report states the rows of its own airplane first
+    case_file: str = ""
+    case_sha256: str = ""
+    airplane: str = ""
 
     @property
     def deviation(self) -> float:
@@ -68,7 +73,7 @@ class Row:
 
     def to_json(self) -> dict[str, Any]:
         """The contract row of ``validation.json`` (plus title, case, description, published value,
-        justification and note)."""
+        justification, note, and the case file, its SHA-256 and the airplane it was flown on)."""
 
         def num(v: float) -> float | None:
             return v if math.isfinite(v) else None
@@ -77,7 +82,8 @@ class Row:
                 "expected": num(self.expected), "tocert": num(self.tocert), "deviation": num(self.deviation),
                 "tolerance": self.tolerance, "pass": self.passed, "title": self.title, "case": self.case,
                 "description": self.description, "published": self.published,
-                "justification": self.justification, "note": self.note}
+                "justification": self.justification, "note": self.note, "case_file": self.case_file,
+                "case_sha256": self.case_sha256, "airplane": self.airplane}
 
 
 @dataclass
@@ -142,12 +148,21 @@ def evaluate(expr: str, values: dict[str, float]) -> float:
     raise ValueError(f"row expression {expr!r} is not a name, 'a/b' or 'max(a, b)'")
 
 
-def _row(ref: Reference, spec: RowSpec, case: str, values: dict[str, float]) -> Row:
+def _flown_on(run: adapters.CaseRun | None, problem: Any) -> dict[str, str]:
+    """The case file name, its SHA-256 and the airplane's name of a run (empty for none)."""
+    if run is None:
+        return {}
+    return {"case_file": Path(run.label).name if run.sha256 else "", "case_sha256": run.sha256,
+            "airplane": str(problem.airplane.name) if problem is not None else ""}
+
+
+def _row(ref: Reference, spec: RowSpec, case: str, values: dict[str, float],
+         flown_on: dict[str, str] | None = None) -> Row:
     expected = spec.expected if spec.expected is not None else values.get(str(spec.expected_formula), math.nan)
     return Row(reference=ref.id, title=ref.title, source=spec.source, quantity=spec.quantity,
                description=spec.description, unit=spec.unit, case=case, expected=float(expected),
                tocert=float(evaluate(spec.tocert, values)), tolerance=spec.tolerance, published=spec.published,
-               justification=spec.justification, note=spec.note)
+               justification=spec.justification, note=spec.note, **(flown_on or {}))
 
 
 # ---------------------------------------------------------------------------------- the kinds
@@ -190,16 +205,18 @@ def derived_quantities(q: dict[str, float]) -> dict[str, float]:
 def run_simulation(ref: Reference, cache: RunCache) -> ReferenceResult:
     rows, runs, figs = [], {}, []
     values_by_case: dict[str, dict[str, float]] = {}
+    flown_on: dict[str, dict[str, str]] = {}
     for name in ref.cases:
         run, problem = cache.run(ref, name)
         runs[name] = run
+        flown_on[name] = _flown_on(run, problem)
         values = dict(run.quantities)
         values.update(derived_quantities(values))
         values.update(reference_formulas(problem))
         values_by_case[name] = values
     for spec in ref.rows:
         case = ref.case_of(spec) or ""
-        rows.append(_row(ref, spec, case, values_by_case[case]))
+        rows.append(_row(ref, spec, case, values_by_case[case], flown_on.get(case)))
     if ref.options.get("figure") == "bfl_chart":
         from .figures import bfl_chart
 
@@ -235,14 +252,15 @@ def run_closed_form_ground_roll(ref: Reference, cache: RunCache) -> ReferenceRes
     values = {"S_ground_roll": traj.distance_to("VR"), "t_VR": traj.time_of("VR"),
               "closed_form_S_ground_roll": formulas.ground_roll_distance(A, B, v_r),
               "closed_form_t_VR": formulas.ground_roll_time(A, B, v_r)}
-    rows = [_row(ref, s, name, values) for s in ref.rows]
+    run = adapters.CaseRun(label, sha)
+    rows = [_row(ref, s, name, values, _flown_on(run, p)) for s in ref.rows]
     frame = traj.frame
     ground = frame[frame["t"] <= traj.time_of("VR") + 1e-9]
     x = (ground["x_gear"] - float(frame["x_gear"].iloc[0])).to_numpy()
     v = ground["V"].to_numpy()
     figs = [(f"{ref.title}: speed against distance to VR, tocert's integration and the closed form",
              lambda: ground_roll_figure(x, v, A, B, v_r))]
-    return ReferenceResult(ref, rows, figs, {name: adapters.CaseRun(label, sha)})
+    return ReferenceResult(ref, rows, figs, {name: run})
 
 
 def run_ground_effect_sigma(ref: Reference, cache: RunCache) -> ReferenceResult:
