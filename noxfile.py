@@ -27,11 +27,14 @@ def tests(session: nox.Session) -> None:
 
 @nox.session
 def reports(session: nox.Session) -> None:
-    """Regenerate the reports of every shipped case, the shipped comparisons and the validation report.
+    """Regenerate the validation report, then the reports of every shipped case and the shipped comparisons.
 
-    The reports carry no date (reproducible bytes) unless SOURCE_DATE_EPOCH is set.
+    The validation report comes first: each case and comparison report states the rows of
+    ``reports/validation/validation.json`` in its "Model validation" section. The reports carry no
+    date (reproducible bytes) unless SOURCE_DATE_EPOCH is set.
     """
     session.install("-e", ".")
+    session.run("tocert", "validation", "-o", "reports")
     cases, comparisons = [], []
     for path in sorted(Path("cases").glob("*.yaml")):
         text = path.read_text(encoding="utf-8")
@@ -40,7 +43,6 @@ def reports(session: nox.Session) -> None:
     session.run("tocert", "run", *cases, "-o", "reports", *session.posargs)
     for spec in comparisons:
         session.run("tocert", "compare", spec, "-o", "reports", *session.posargs)
-    session.run("tocert", "validation", "-o", "reports")
 
 
 @nox.session

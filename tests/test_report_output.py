@@ -69,10 +69,11 @@ def test_report_is_self_contained_and_complete(case, report_root):
     assert p.imgs and all(i["src"].startswith("data:image/png;base64,") for i in p.imgs)
     assert all(i.get("alt") for i in p.imgs)
     assert not p.external and p.scripts == 0
-    # every internal link lands on an element of the page (TOC, audit → figure)
+    # every internal link lands on an element of the page (TOC, audit → figure); the one other link
+    # is the validation report next to the report folder (tests/test_validation_section.py)
     for href in p.hrefs:
-        assert href.startswith("#") and href[1:] in p.ids, href
-    for section in ("results", "speeds", "distances", "audit", "figures", "inputs", "assumptions"):
+        assert href == "../validation/index.html" or (href.startswith("#") and href[1:] in p.ids), href
+    for section in ("results", "speeds", "distances", "audit", "figures", "inputs", "validation", "assumptions"):
         assert section in p.ids
     summ = outcome.summary
     assert summ["case"]["sha256"] in html and case.name in html
@@ -108,8 +109,16 @@ def test_same_case_gives_same_bytes(tmp_path, monkeypatch):
     """
     monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
     case = reduced_case(tmp_path, analyses=["takeoff_aeo", "speeds", "balanced_field"])
+    # validation rows next to both folders: the relative link to them (HTML and PDF) and the
+    # paragraph do not depend on where the output folder is
+    rows = [{"reference": "r", "quantity": "BFL", "deviation": 0.01, "tolerance": 0.05, "pass": True,
+             "case_file": case.name, "airplane": "A320-200"}]
+    for out in ("first", "again"):
+        (tmp_path / out / "validation").mkdir(parents=True)
+        (tmp_path / out / "validation" / "validation.json").write_text(json.dumps(rows), encoding="utf-8")
     first = run_case(case, tmp_path / "first", ("html", "pdf"), use_cache=False).directory
     again = run_case(case, tmp_path / "again", ("html", "pdf"), use_cache=False).directory
+    assert b"/URI (../validation/index.html)" in _pdf_text_objects((first / "report.pdf").read_bytes())
     for name in ("index.html", "summary.json", "report.pdf", "data/AEO.csv", "data/bfl_curves.csv"):
         assert (first / name).read_bytes() == (again / name).read_bytes(), name
 
@@ -184,6 +193,8 @@ def test_compare_command_writes_tables_figures_and_sentences(tmp_path):
     assert "The LIGHT's take-off distance to the screen height is" in said and "shorter than the HEAVY's" in said
     html = (d / "index.html").read_text()
     assert html.count("<img") >= 5 and "heavy vs light" in html
+    assert '<section id="validation"' in html and "has not been run into this output folder" in html
+    assert summ["validation"] == {"file": "../validation/validation.json", "available": False}
     for s in summ["sentences"]:
         assert s.replace("'", "&#39;") in html
     # two cases on the command line work too; one case that is not a comparison file is an input error

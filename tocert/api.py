@@ -116,7 +116,9 @@ def run_case(path: str | Path, output: str | Path = "reports", formats: tuple[st
 
     Writes ``index.html`` (and ``report.pdf`` with ``"pdf"`` in ``formats``), ``summary.json`` and
     ``data/<take-off>.csv`` per simulated take-off and ``data/<table>.csv`` per step table. Bad input
-    raises :class:`tocert.case.loader.CaseError` before anything is written.
+    raises :class:`tocert.case.loader.CaseError` before anything is written. The report's "Model
+    validation" section is read from ``output/validation/validation.json`` when the validation suite
+    has written it there (``tocert validation -o output``); it is never run here.
 
     Parameters
     ----------
@@ -137,7 +139,7 @@ def run_case(path: str | Path, output: str | Path = "reports", formats: tuple[st
     stages = Stages(progress, total=len(planned_steps(case)) + 1 + len(formats), label=case.path.name)
     ctx = _run_analyses(case, stages, use_cache=use_cache)
     stages.start("figures")
-    report = case_report.build_case_report(ctx, stages.note)
+    report = case_report.build_case_report(ctx, stages.note, Path(output))
     directory = write_atomically(Path(output) / case.stem,
                                  lambda tmp: case_report.write_case_report(report, tmp, formats, stages.start))
     stages.finish()
@@ -185,7 +187,7 @@ def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path =
                                                 use_cache=use_cache), label)
                 for case, label in zip(loaded, spec.labels, strict=False)]
     stages.start("figures")
-    report = cmp.build_comparison_report(spec, compared, stages.note)
+    report = cmp.build_comparison_report(spec, compared, stages.note, Path(output))
     directory = write_atomically(Path(output) / spec.name,
                                  lambda tmp: cmp.write_comparison_report(report, tmp, formats, stages.start))
     stages.finish()

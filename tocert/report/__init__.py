@@ -7,5 +7,7 @@
 * :mod:`~tocert.report.units` – the one table of display units;
 * :mod:`~tocert.report.figures` and ``figures_*`` – matplotlib figures, no pyplot state;
 * :mod:`~tocert.report.aero_maps` – the AVL maps as CSV and contour figures;
+* :mod:`~tocert.report.validation_status` – the "Model validation" paragraph, from the
+  validation suite's ``validation.json`` next to the report folders;
 * :mod:`~tocert.report.render` – jinja2 HTML, WeasyPrint PDF, JSON, atomic folders.
 """

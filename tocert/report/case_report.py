@@ -18,7 +18,7 @@ from .. import __version__
 from ..certification.evidence import figure_key
 from ..dynamics.simulate import Trajectory
 from ..pipeline import Context, StepResult
-from . import figures, tables
+from . import figures, tables, validation_status
 from .render import build_date, dump_json, json_safe, write_documents
 from .units import TRAJECTORY_UNITS
 
@@ -31,6 +31,7 @@ __all__ = [
     "step_figures",
     "step_title",
     "summary",
+    "validation_context",
     "write_case_report",
     "write_trajectory_csv",
 ]
@@ -149,8 +150,21 @@ def render_figures(items: Iterable[FigureItem], progress: Callable[[str], None] 
     return out
 
 
-def report_context(ctx: Context, summ: dict[str, Any], progress: Callable[[str], None] | None = None
-                   ) -> dict[str, Any]:
+def validation_context(ctx: Context, output: Path | None) -> dict[str, Any]:
+    """The "Model validation" section of a case written into ``output/<case>/``.
+
+    Read from ``output/validation/validation.json`` (:mod:`.validation_status`; the suite is never
+    run here); without ``output`` or that file, the section says that the suite has not been run
+    into the folder and how to run it.
+    """
+    case = tables.case_inputs(ctx.case)
+    subject = validation_status.Subject(case.file, case.sha256, ctx.problem.airplane.name)
+    path = (output / validation_status.VALIDATION_JSON) if output is not None else None
+    return validation_status.validation_section(path, [subject])
+
+
+def report_context(ctx: Context, summ: dict[str, Any], progress: Callable[[str], None] | None = None,
+                   validation: dict[str, Any] | None = None) -> dict[str, Any]:
     """Everything the report template shows (see ``templates/report.html.j2``).
 
     Parameters
@@ -158,6 +172,8 @@ def report_context(ctx: Context, summ: dict[str, Any], progress: Callable[[str],
     ctx : the analysed case
     summ : its :func:`summary`
     progress : told ``figure k/n`` while the figures are drawn
+    validation : the "Model validation" section (:func:`validation_context`; default: the suite
+        has not been run into the output folder)
     """
     case = tables.case_inputs(ctx.case)
     p = ctx.problem
@@ -195,6 +211,7 @@ def report_context(ctx: Context, summ: dict[str, Any], progress: Callable[[str],
         "outcomes": {name: tr.message for name, tr in _trajectories(ctx).items()},
         "warnings": [w for r in ctx.results.values() for w in _warnings(r)],
         "assumptions": assumptions,
+        "validation": validation if validation is not None else validation_context(ctx, None),
         "all_passed": all(f["passed"] for f in findings if f.get("kind", "requirement") == "requirement"),
     }
 
@@ -223,10 +240,18 @@ class CaseReport:
         return bool(self.context["all_passed"])
 
 
-def build_case_report(ctx: Context, progress: Callable[[str], None] | None = None) -> CaseReport:
-    """Summary and template context of an analysed case; draws its figures (``progress``: per figure)."""
+def build_case_report(ctx: Context, progress: Callable[[str], None] | None = None,
+                      output: Path | None = None) -> CaseReport:
+    """Summary and template context of an analysed case; draws its figures (``progress``: per figure).
+
+    ``output`` is the folder the report folder is written into: its ``validation/validation.json``
+    (when there is one) gives the "Model validation" section and the ``validation`` entry of
+    ``summary.json`` (file, its SHA-256 and the row counts; not a result quantity).
+    """
     summ = summary(ctx)
-    return CaseReport(ctx, summ, report_context(ctx, summ, progress))
+    validation = validation_context(ctx, output)
+    summ["validation"] = validation["summary"]
+    return CaseReport(ctx, summ, report_context(ctx, summ, progress, validation))
 
 
 def write_trajectory_csv(traj: Trajectory, path: Path) -> None:

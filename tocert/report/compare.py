@@ -27,7 +27,7 @@ from ..case.comparison import is_comparison_file as is_comparison_file
 from ..case.comparison import load_comparison as load_comparison
 from ..case.comparison import spec_from_cases as spec_from_cases
 from ..pipeline import Context
-from . import case_report, tables
+from . import case_report, tables, validation_status
 from .render import build_date, dump_json, json_safe, write_documents
 from .units import TRAJECTORY_UNITS, comparison_unit, convert, factor
 
@@ -337,15 +337,22 @@ class ComparisonReport:
 
 
 def build_comparison_report(spec: ComparisonSpec, cases: Sequence[ComparedCase],
-                            progress: Callable[[str], None] | None = None) -> ComparisonReport:
+                            progress: Callable[[str], None] | None = None,
+                            output: Path | None = None) -> ComparisonReport:
     """Tables, sentences and figures of a comparison (``templates/compare.html.j2``).
 
-    ``progress`` is told ``figure k/n`` while the figures are drawn.
+    ``progress`` is told ``figure k/n`` while the figures are drawn. ``output`` is the folder the
+    report folder is written into: its ``validation/validation.json`` gives the "Model validation"
+    section, each compared case's rows first (:mod:`.validation_status`).
     """
     figs = case_report.render_figures(comparison_figures(cases), progress)
     quantity_groups = quantity_rows(cases)
     over_vs, vs_refs = over_vs_rows(cases)
     verdicts = [tables.verdict(c.summary["findings"]) for c in cases]
+    subjects = [validation_status.Subject(c.summary["case"]["file"], c.summary["case"]["sha256"], c.airplane,
+                                          c.label) for c in cases]
+    validation = validation_status.validation_section(
+        output / validation_status.VALIDATION_JSON if output is not None else None, subjects)
     out_summary = {
         "tocert_version": __version__,
         "comparison": {"title": spec.title, "file": spec.file.name if spec.file else None,
@@ -355,6 +362,7 @@ def build_comparison_report(spec: ComparisonSpec, cases: Sequence[ComparedCase],
                   for c, v in zip(cases, verdicts, strict=False)],
         "differences_pct": {r["name"]: r["diff_pct"] for g in quantity_groups.values() for r in g},
         "sentences": sentences(cases),
+        "validation": validation["summary"],
     }
     context = {
         "title": spec.title, "version": __version__, "build_date": build_date(),
@@ -364,7 +372,7 @@ def build_comparison_report(spec: ComparisonSpec, cases: Sequence[ComparedCase],
                   for c, v in zip(cases, verdicts, strict=False)],
         "labels": [c.label for c in cases], "groups": quantity_groups, "over_vs": over_vs,
         "vs_refs": vs_refs, "segments": segment_rows(cases), "peaks": peak_rows(cases),
-        "sentences": out_summary["sentences"], "figures": figs,
+        "sentences": out_summary["sentences"], "figures": figs, "validation": validation,
     }
     return ComparisonReport(out_summary, context, all(v["passed"] for v in verdicts))
 

@@ -91,7 +91,10 @@ def write_documents(template: str, context: dict[str, Any], directory: Path, for
     """Render ``template`` with ``context`` and write ``index.html`` and/or ``report.pdf`` into ``directory``.
 
     ``formats`` holds ``"html"`` and/or ``"pdf"``; ``stage`` is told ``HTML`` and ``PDF`` as each starts.
-    The PDF is rendered from the same HTML (WeasyPrint), with ``directory`` as the base of relative links.
+    The PDF is rendered from the same HTML (WeasyPrint) without a base URL: the documents embed
+    their figures and styles, and the one relative link (``../validation/index.html``) stays
+    relative in the PDF, so it works wherever the output folder is and the bytes do not depend on
+    it (WeasyPrint would write an absolute ``file://`` URI of the folder).
     """
     html = render_html(template, **context)
     if "html" in formats:
@@ -101,7 +104,7 @@ def write_documents(template: str, context: dict[str, Any], directory: Path, for
     if "pdf" in formats:
         if stage:
             stage("PDF")
-        (directory / "report.pdf").write_bytes(html_to_pdf(html, base_url=str(directory)))
+        (directory / "report.pdf").write_bytes(html_to_pdf(html))
 
 
 def write_atomically(final_dir: Path, writer: Callable[[Path], None]) -> Path:

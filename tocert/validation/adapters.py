@@ -199,6 +199,21 @@ def write_atomically(folder: Path, writer: Callable[[Path], None]) -> Path:
     return _write(folder, writer)
 
 
+def validation_paragraph(rows: Any, titles: Any = None, link: str | None = None) -> str:
+    """The validation paragraph of some rows (``tocert.report.validation_status.validation_paragraph``:
+    the case reports state the same paragraph, so it lives with them)."""
+    from ..report.validation_status import validation_paragraph as _paragraph
+
+    return _paragraph(rows, titles, link)
+
+
+def read_validation_rows(path: Path) -> list[dict[str, Any]]:
+    """The rows of a written ``validation.json`` (``tocert.report.validation_status.read_rows``)."""
+    from ..report.validation_status import read_rows
+
+    return read_rows(path)
+
+
 def tocert_version() -> str:
     from .. import __version__
 
