@@ -104,7 +104,8 @@ analyses:
     options:
       min_clearance: "0 m"
       early_rotation: {value: 5, unit: kt, source: "FAR 25.107(e)(3)", class: published}
-      elevator_increment: {value: 3, unit: deg, source: "over-rotation stand-in for the largest δeR of the VR/δeR study (not yet available): +30 % of δeR", class: estimate}
+      elevator_increment: {value: 3, unit: deg, source: "over-rotation of the open-loop laws of the thesis studies: +30 % of δeR", class: estimate}
+      pitch_rate_increment: {value: 1.5, unit: deg/s, source: "over-rotation of the closed-loop pilot: rotating 1-2 deg/s faster than normal ([Boeing1986])", class: published}
       cg_range: {value: 0.2, unit: m, source: "aft-CG excursion of 5 % MAC beyond the JSBSim reference CG (d_c 0.71 m is already the aft end of the 0.7-1.3 m fwd-aft range estimated from [JSBSim-A320] and CeRAS [FAST-OAD])", class: estimate}
   - step: elevator_optimisation
     options:

@@ -70,8 +70,10 @@ runway:
 criteria:
   screen_height: "35 ft"
 pilot:
-  # FAR 25.107(e)(1) determination (rotation_speed_schedule: far25_minimum) gives its search floor VR = VS1g with this
-  # open-loop ramp: the lift-off is set by the elevator against the thrust moment, not by VR. Kept until the closed-loop pilot.
+  # FAR 25.107(e)(1) determination (rotation_speed_schedule: far25_minimum) finds no VR up to 1.6 VS1g with the
+  # closed-loop pilot: the estimated elevator saturates against the moment of the estimated thrust line 4 m above
+  # the CG, so the engine-out distance rotating 5 kt early is always longer (25.107(e)(3)). A fixed ratio until the
+  # MS1 elevator authority / thrust line question is settled (a finding of this case, see the report).
   rotation_speed_ratio: {value: 1.12, source: "scheduled so that V2 ≥ 1.13 VSR engine out (FAR 25.107(b)): 1.10 VS1g gave V2 = 77.4 m/s < 78.0 m/s (before the thrust-line offset)", class: estimate}
   elevator:
     law: rotation_technique
@@ -106,7 +108,8 @@ analyses:
     options:
       min_clearance: "0 m"
       early_rotation: {value: 5, unit: kt, source: "FAR 25.107(e)(3)", class: published}
-      elevator_increment: {value: 3, unit: deg, source: "over-rotation stand-in for the largest δeR of the VR/δeR study (not yet available): +25 % of δeR", class: estimate}
+      elevator_increment: {value: 3, unit: deg, source: "over-rotation of the open-loop laws of the thesis studies: +25 % of δeR", class: estimate}
+      pitch_rate_increment: {value: 1.5, unit: deg/s, source: "over-rotation of the closed-loop pilot: rotating 1-2 deg/s faster than normal ([Boeing1986])", class: published}
       cg_range: {value: 0.2, unit: m, source: "aft-CG excursion, as for the A320 case (no MS1 CG envelope published)", class: estimate}
   - step: elevator_optimisation
     options:

@@ -67,7 +67,9 @@ runway:
 criteria:
   screen_height: "35 ft"
 pilot:
-  rotation_speed_ratio: {value: 1.12, source: "scheduled so that V2 ≥ 1.13 VSR engine out (FAR 25.107(b)): 1.10 VS1g gave V2 = 77.4 m/s < 78.0 m/s", class: estimate}
+  # VR: the lowest speed meeting FAR 25.107(e)(1)(ii)-(iv) and (e)(3) with this elevator law ([14CFR25]); the
+  # MS1 has no published V-speeds
+  rotation_speed_schedule: far25_minimum
   elevator:
     law: rotation_technique
     pitch_rate: {value: 3, unit: deg/s, source: "normal rotation rate about 3 deg/s ([AC25-7D] take-off tests, 25.107(e)); [Torenbeek1976] 2-4 deg/s", class: published}
@@ -101,6 +103,7 @@ analyses:
     options:
       min_clearance: "0 m"
       early_rotation: {value: 5, unit: kt, source: "FAR 25.107(e)(3)", class: published}
-      elevator_increment: {value: 3, unit: deg, source: "over-rotation stand-in for the largest δeR of the VR/δeR study (not yet available): +25 % of δeR", class: estimate}
+      elevator_increment: {value: 3, unit: deg, source: "over-rotation of the open-loop laws of the thesis studies: +25 % of δeR", class: estimate}
+      pitch_rate_increment: {value: 1.5, unit: deg/s, source: "over-rotation of the closed-loop pilot: rotating 1-2 deg/s faster than normal ([Boeing1986])", class: published}
       cg_range: {value: 0.2, unit: m, source: "aft-CG excursion, as for the A320 case (no MS1 CG envelope published)", class: estimate}
   - aero_maps

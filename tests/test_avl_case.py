@@ -28,6 +28,9 @@ def _coarse_case(tmp_path, ground_effect=True):
     (tmp_path / ad["geometry"]).parent.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(CASES / ad["geometry"], tmp_path / ad["geometry"])
     ad["heights"], ad["pitch"], ad["ground_effect"] = COARSE_H, COARSE_T, ground_effect
+    # one fixed VR for both maps (the case determines it from FAR 25.107(e), per map)
+    raw["pilot"].pop("rotation_speed_schedule", None)
+    raw["pilot"]["rotation_speed_ratio"] = 1.12
     path = tmp_path / "ms1_coarse.yaml"
     path.write_text(yaml.safe_dump(raw, allow_unicode=True))
     return raw, path

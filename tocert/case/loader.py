@@ -501,7 +501,8 @@ def _first_error(exc: ValidationError, name: str, data: Any) -> CaseError:
             if close:
                 hint = f" (did you mean {close[0]!r}?)"
             else:
-                hint = f" (allowed: {', '.join(owner.model_fields)})"
+                allowed = ", ".join(owner.model_fields)
+                hint = f" (allowed: {allowed if len(allowed) <= 150 else allowed[:149] + '…'})"
         return CaseError(name, key_path, f"unknown key{hint}")
     if etype == "missing":
         return CaseError(name, key_path, "missing required key")

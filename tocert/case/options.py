@@ -28,6 +28,7 @@ from .loader import Case, CaseError, model_in_annotation
 from .schema import (
     Angle,
     NonNegativeAngle,
+    NonNegativeAngularRate,
     NonNegativeFloat,
     NonNegativeLength,
     PositiveFloat,
@@ -55,8 +56,9 @@ class StepOptions(StrictOptions):
 def options_path(index: int, loc: tuple = ()) -> str:
     """``analyses[i].options`` followed by ``loc`` in key-path form."""
     out = f"analyses[{index}].options"
-    for part in loc:
-        out += f"[{part}]" if isinstance(part, int) else f".{part}"
+    for part in loc:  # a key from the case file is shortened: the message stays one short line
+        key = str(part)
+        out += f"[{part}]" if isinstance(part, int) else f".{key if len(key) <= 40 else key[:39] + '…'}"
     return out
 
 
@@ -251,6 +253,7 @@ class TailClearanceOptions(StepOptions):
     min_clearance: NonNegativeLength = "0 m"  # type: ignore[assignment]
     early_rotation: PositiveSpeed = f"{far25.EARLY_ROTATION_DECREMENT / KNOT:g} kt"  # type: ignore[assignment]
     elevator_increment: NonNegativeAngle = "3 deg"  # type: ignore[assignment]
+    pitch_rate_increment: NonNegativeAngularRate = "1.5 deg/s"  # type: ignore[assignment]
     cg_range: NonNegativeLength = "0.3 m"  # type: ignore[assignment]
     engine_failure_before_rotation: PositiveSpeed = "1 kt"  # type: ignore[assignment]
     windmilling_cd0: NonNegativeFloat = 0.0
@@ -265,7 +268,9 @@ class TailClearanceSettings:
     ----------
     min_clearance : required height z_min of the contour above the runway [m]
     early_rotation : VR decrement of the early-rotation scenarios [m/s]
-    elevator_increment : δeR increment of the over-rotation scenario [rad]
+    elevator_increment : δeR increment of the over-rotation scenario of an open-loop law [rad]
+    pitch_rate_increment : rotation-rate increment of the over-rotation scenario of the closed-loop
+        pilot [rad/s]
     cg_range : aft shift of the CG of the aft-CG scenario [m], below the main-gear arm d_c
     engine_failure_before_rotation : VEF below VR of the OEI scenarios [m/s]
     windmilling_cd0 : drag coefficient of the windmilling engine, on S [-]
@@ -275,6 +280,7 @@ class TailClearanceSettings:
     min_clearance: float
     early_rotation: float
     elevator_increment: float
+    pitch_rate_increment: float
     cg_range: float
     engine_failure_before_rotation: float
     windmilling_cd0: float
@@ -290,7 +296,8 @@ def _tail_clearance(o: TailClearanceOptions, case: Case, index: int | None,
                            " the airplane would tip back; use a CG range below d_c")
     return TailClearanceSettings(
         min_clearance=to_si(o.min_clearance), early_rotation=to_si(o.early_rotation),
-        elevator_increment=to_si(o.elevator_increment), cg_range=dx,
+        elevator_increment=to_si(o.elevator_increment), pitch_rate_increment=to_si(o.pitch_rate_increment),
+        cg_range=dx,
         engine_failure_before_rotation=to_si(o.engine_failure_before_rotation), windmilling_cd0=o.windmilling_cd0,
         stations=o.stations)
 

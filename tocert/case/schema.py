@@ -188,6 +188,8 @@ Ratio = Annotated[Q, QuantitySpec("dimensionless", "0.5 %", lo="-30 %", hi="30 %
 Angle = Annotated[Q, QuantitySpec("angle", "10 deg", lo="-60 deg", hi="60 deg")]
 NonNegativeAngle = Annotated[Q, QuantitySpec("angle", "10 deg", nonnegative=True, hi="60 deg")]
 PositiveAngle = Annotated[Q, QuantitySpec("angle", "13 deg", positive=True, hi="30 deg")]
+NonNegativeAngularRate = Annotated[Q, QuantitySpec("1 / [time]", "1.5 deg/s", nonnegative=True, hi="10 deg/s",
+                                                   description="pitch-rate increment ≥ 0 with unit (deg/s)")]
 PerAngle = Annotated[Q, BeforeValidator(_per_angle),
                      WithJsonSchema({"type": "string", "description": "derivative per angle (1/rad, 1/deg)",
                                      "examples": ["5.2 1/rad"]})]

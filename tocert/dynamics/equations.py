@@ -173,20 +173,10 @@ class EquationsOfMotion:
             if math.isinf(seg.t_vr):
                 return 0.0, False, 0.0
             engine_out = seg.engines_operating < self.airplane.engines.count
-            t_rel, e_max = t - seg.t_vr, self._P[K.P_STRUT]
-            if seg.phase == AIR:  # strut extended
-                return command(t_rel, y, seg.events, engine_out, self.vw, K.tail_strike_offset(e_max, self._P)), \
-                    False, 0.0
-            de = command(t_rel, y, seg.events, engine_out, self.vw)
-            if seg.phase == ROTATION and e_max > 0.0:
-                # the limit at the strut extension under the main-gear load of this command (the
-                # kernel's one fixed-point pass, tocert.dynamics.kernel.rotation_command)
-                yy = np.asarray(y, dtype=float)
-                _Fx, Fz, M, *_ = K.forces(t, yy, s, self._P, de, False, 0.0)
-                rn = K.rotation_reaction(yy, Fz, M, seg.friction, self._P)[1]
-                offset = K.tail_strike_offset(K.strut_extension(rn, self._P), self._P)
-                de = command(t_rel, y, seg.events, engine_out, self.vw, offset)
-            return de, False, 0.0
+            trim, offset = 0.0, 0.0
+            if seg.phase != GROUND:  # static trim and strut rise of the limit (the kernel's own function)
+                trim, offset = K.rotation_trim(np.asarray(y, dtype=float), s, self._P)
+            return command(t - seg.t_vr, y, seg.events, engine_out, self.vw, trim, offset), False, 0.0
         de = self.pilot.deflection(t - seg.t_vr, seg.events)
         if seg.phase == AIR and self._attitude is not None:
             prescribed = self._attitude(t - seg.t_vr, seg.events)

@@ -137,6 +137,9 @@ LAW_NONE, LAW_RAMP, LAW_TWO_STAGE, LAW_TRIG, LAW_POLY, LAW_TABLE, LAW_ROTATION =
 NLR = NL + 19
 #: largest attitude correction of the rotation technique's speed loop [rad] (pilot.SPEED_CORRECTION)
 SPEED_CORRECTION = 5.0 * math.pi / 180.0
+#: elevator step [rad] between the two force evaluations of the static trim (forces are linear in δe
+#: but for the drag's CL² term, whose share of the pitch acceleration is negligible)
+TRIM_PROBE = 0.1
 
 # segment S
 S_PHASE, S_TVR, S_ENG, S_IDLE, S_IDLE_FRAC, S_MU, S_DCD0, S_DCL, S_ELEV, S_MU_NOSE = range(10)
@@ -619,13 +622,15 @@ def rotation_integral(t, LP):
 
 @_inline
 def rotation_reference(t, t_rot, lim, LP):
-    """(θ_ref, q_ref) of the rotation technique on the runway after the nose-gear unload, toward the
-    attitude limit ``lim`` [rad] (θ_lim plus the strut's rise of the tail-strike attitude)."""
-    s = rotation_integral(t, LP) - rotation_integral(t_rot, LP)
+    """(θ_ref, q_ref) of the rotation technique on the runway after the nose-gear unload at ``t_rot``:
+    the rate command ramps again from 0 (s = Θ(t − t_rot)), toward the attitude limit ``lim`` [rad]
+    (θ_lim plus the strut's rise of the tail-strike attitude)."""
+    tau = t - t_rot
+    s = rotation_integral(tau, LP)
     b = rotation_band(LP)
     if s >= lim + b:
         return lim, 0.0
-    q = LP[LR_Q] * min(max(t, 0.0) / LP[LP_RAMP], 1.0)
+    q = LP[LR_Q] * min(max(tau, 0.0) / LP[LP_RAMP], 1.0)
     if s <= lim - b:
         return s, q
     e = s - lim + b
@@ -647,12 +652,12 @@ def rotation_blend_time(theta_lof, engine_out, LP):
 
 @_inline
 def rotation_limit_time(t_rot, offset, LP):
-    """Time since VR at which Θ(t) − Θ(t_rot) reaches θ_lim + ``offset``."""
-    target = rotation_integral(t_rot, LP) + LP[LR_THLIM] + offset
+    """Time since VR at which Θ(t − t_rot) reaches θ_lim + ``offset`` (compressed-gear limit)."""
+    target = LP[LR_THLIM] + offset
     q, T = LP[LR_Q], LP[LP_RAMP]
     if target <= q * T / 2.0:
-        return math.sqrt(2.0 * T * target / q)
-    return target / q + 0.5 * T
+        return t_rot + math.sqrt(2.0 * T * max(target, 0.0) / q)
+    return t_rot + target / q + 0.5 * T
 
 
 @_inline
@@ -665,40 +670,68 @@ def rotation_pull(t, LP):
 
 
 @_inline
+def rotation_trim(y, seg, P):
+    """(δe_trim, Δθ_lim) of the rotation technique at state ``y``: the static trim elevator and the
+    rise of the tail-strike attitude with the strut extension.
+
+    δe_trim gives zero pitch acceleration at the current attitude, incidence and speed with the
+    pitch rate set to zero (the elevator a pilot holds for this attitude: the pursuit/precognitive
+    part of the pilot model of [McRuer1974]; the aerodynamic damping stays in the loop). On the main
+    gear the pitch acceleration is that of eqs 2.9/2.25 [Bianchi-MSc] (:func:`rotation_reaction`), in
+    the air M / I_y; both are linear in δe (eq 2.18), so two force evaluations give the root. Δθ_lim
+    is :func:`tail_strike_offset` of the strut extension under the main-gear load at that trim
+    (:func:`strut_extension`; fully extended in the air).
+    """
+    ys = np.empty(6)
+    for i in range(6):
+        ys[i] = y[i]
+    ys[5] = 0.0
+    _x0, fz0, m0, _l0, _d0, _t0, _c0, _k0, _a0, _g0, _v0, _e0 = forces(0.0, ys, seg, P, 0.0, False, 0.0)
+    _x1, fz1, m1, _l1, _d1, _t1, _c1, _k1, _a1, _g1, _v1, _e1 = forces(0.0, ys, seg, P, TRIM_PROBE, False, 0.0)
+    on_gear = seg[S_PHASE] == ROTATION
+    if on_gear:
+        a0, rn0 = rotation_reaction(ys, fz0, m0, seg[S_MU], P)
+        a1, rn1 = rotation_reaction(ys, fz1, m1, seg[S_MU], P)
+    else:
+        a0, rn0, a1, rn1 = m0 / P[P_IY], 0.0, m1 / P[P_IY], 0.0
+    slope = (a1 - a0) / TRIM_PROBE
+    de = -a0 / slope if slope > 0.0 else 0.0
+    if on_gear:
+        off = tail_strike_offset(strut_extension(rn0 + (rn1 - rn0) * de / TRIM_PROBE, P), P)
+    else:
+        off = tail_strike_offset(P[P_STRUT], P)
+    return de, off
+
+
+@_inline
 def rotation_command(t, y, seg, P, LP):
     """Elevator command of the closed-loop rotation technique (:class:`tocert.dynamics.pilot.RotationTechnique`).
 
-    PI pitch-rate loop with the integral written as the attitude error, then an attitude / speed
-    loop after lift-off ([Etkin1996] §8, [McRuer1974]); ``t`` is the time since VR.
+    The static trim of :func:`rotation_trim` plus a PD loop on attitude and pitch rate, then an
+    attitude / speed loop after lift-off ([Etkin1996] §8, [McRuer1974]); ``t`` is the time since VR.
     """
     theta, omega = y[4], y[5]
     kq, kt = LP[LR_KQ], LP[LR_KT]
     t_rot = seg[S_TROT]
     if math.isnan(t_rot):
         return rotation_pull(t, LP)
-    bias = rotation_pull(t_rot, LP) - kq * LP[LR_Q] * min(max(t_rot, 0.0) / LP[LP_RAMP], 1.0)
+    trim, off = rotation_trim(y, seg, P)
+    lim = LP[LR_THLIM] + off
     t_lof = seg[S_TLOF]
+    bias = 0.0
     if math.isnan(t_lof):
-        lim = LP[LR_THLIM]
         th_ref, q_ref = rotation_reference(t, t_rot, lim, LP)
-        if seg[S_PHASE] == ROTATION and P[P_STRUT] > 0.0:
-            # the tail-strike attitude rises as the wing unloads the main gear (the strut extends):
-            # the limit at this state, from the main-gear load under the command toward the
-            # compressed-gear limit (one fixed-point pass; the elevator's lift is a few per cent)
-            de0 = min(max(bias + kq * (q_ref - omega) + kt * (th_ref - theta), LP[LR_DMIN]), LP[LR_DMAX])
-            _Fx, Fz, M, _L, _D, _T, _CL, _CD, _a, _g, _v, _de = forces(t, y, seg, P, de0, False, 0.0)
-            rn = rotation_reaction(y, Fz, M, seg[S_MU], P)[1]
-            lim += tail_strike_offset(strut_extension(rn, P), P)
-            th_ref, q_ref = rotation_reference(t, t_rot, lim, LP)
     else:
         engine_out = seg[S_ENG] < P[P_NENG]
-        th_g, q_g = rotation_reference(t_lof, t_rot, LP[LR_THLIM] + tail_strike_offset(P[P_STRUT], P), LP)
+        th_g, q_g = rotation_reference(t_lof, t_rot, lim, LP)
         th_lof, q_lof = seg[S_TH0], seg[S_W0]
-        bias += kq * (q_g - q_lof) + kt * (th_g - th_lof)
         tau = t - t_lof
         t_b = rotation_blend_time(th_lof, engine_out, LP)
         u = min(max(tau, 0.0) / t_b, 1.0)
         w, dw = u * u * u * (10.0 + u * (6.0 * u - 15.0)), 30.0 * u * u * (1.0 - u) ** 2 / t_b  # smoother step
+        # the reference restarts from the lift-off attitude and rate; the error it had fades out
+        # with the blend, so that δe is continuous at lift-off
+        bias = (1.0 - w) * (kq * (q_g - q_lof) + kt * (th_g - th_lof))
         v_t = LP[LR_VO] if engine_out else LP[LR_VA]
         th_t = LP[LR_THO] if engine_out else LP[LR_THA]
         vw = P[P_VW]
@@ -709,9 +742,9 @@ def rotation_command(t, y, seg, P, LP):
         th_air = max(th_t + dth, min(th_lof, th_t))  # never below the lift-off attitude
         th_ref = (1.0 - w) * th_lof + w * th_air
         h_gear = y[1] - (LP[LR_HC] * math.cos(theta) + LP[LR_DC] * math.sin(theta))
-        th_ref = min(max(th_ref, 0.0), LP[LR_THLIM] + tail_strike_offset(P[P_STRUT], P) + max(h_gear, 0.0) / LP[LR_TAIL])
+        th_ref = min(max(th_ref, 0.0), lim + max(h_gear, 0.0) / LP[LR_TAIL])
         q_ref = (1.0 - w) * q_lof + dw * (th_air - th_lof)
-    de = bias + kq * (q_ref - omega) + kt * (th_ref - theta)
+    de = trim + bias + kq * (q_ref - omega) + kt * (th_ref - theta)
     return min(max(de, LP[LR_DMIN]), LP[LR_DMAX])
 
 
@@ -746,10 +779,12 @@ def law_next_breakpoint(t, seg, LP):
         return best
     if kind == LAW_ROTATION:
         t_vr, t_rot, t_lof = seg[S_TVR], seg[S_TROT], seg[S_TLOF]
-        for k in range(7):
+        for k in range(8):
             b = math.inf
             if k == 0:
                 b = LP[LP_RAMP]
+            elif k == 7:
+                b = t_rot + LP[LP_RAMP] if not math.isnan(t_rot) else math.inf
             elif k >= 5:
                 b = LP[LR_TPULL] if k == 5 else LP[LR_TPULL2]
                 if not b > 0.0:

@@ -400,47 +400,51 @@ SPEED_CORRECTION = math.radians(5.0)
 class RotationTechnique:
     """Closed-loop pilot flying the certification take-off technique ([AC25-7D] §25.107, 25.111).
 
-    From VR the pilot commands a pitch rate q_r (built up over ``ramp_time``) toward a target
-    attitude, never beyond the tail-strike attitude minus a margin on the ground; after lift-off
-    the attitude reference blends into the climb attitude plus a speed correction, so that the
-    airplane flies the target speed (all engines V2 + 10 kt, one engine out V2).
+    From VR the pilot pulls (the rate command q_c builds up over ``ramp_time``) until the nose gear
+    unloads; from there he commands a pitch rate q_r (ramping again from 0) toward a target
+    attitude, never beyond the tail-strike attitude minus a margin on the runway (the tail-strike
+    attitude rising with the main-gear strut extension as the wing unloads the gear); after
+    lift-off the attitude reference blends into the climb attitude plus a speed correction, so that
+    the airplane flies the target speed (all engines V2 + 10 kt, one engine out V2).
 
-    The feedback is a proportional-integral pitch-rate loop, written without an integrator state:
-    the integral of the rate error from the start of the rotation is the attitude error
-    ∫(q_ref − ω) dt = θ_ref − θ, because ω = dθ/dt. With Θ(t) = ∫₀ᵗ q_c dt the command is
+    Before the nose gear unloads (θ = ω = 0) the pull winds up against the nose gear,
+    δe = K_q q_c(t) + K_θ Θ(t) with Θ = ∫ q_c dt, no faster than the elevator rate limit (a function
+    of time, so the limit is exact: :meth:`pull_limits`). From the unload (t_rot) the command is the
+    static trim elevator δ_trim of the current attitude, incidence and speed (the elevator a pilot
+    knows holds this attitude: the pursuit part of the pilot model of [McRuer1974]) plus a PD loop
+    on attitude and pitch rate,
 
     .. math::
 
-        \\delta_e = \\mathrm{clip}\\left(\\delta_b + K_q (q_{ref} - \\omega) + K_\\theta (\\theta_{ref} - \\theta),
-        \\ \\delta_{min},\\ \\delta_{max}\\right)
+        \\delta_e = \\mathrm{clip}\\left(\\delta_{trim} + \\beta + K_q (q_{ref} - \\omega)
+        + K_\\theta (\\theta_{ref} - \\theta),\\ \\delta_{min},\\ \\delta_{max}\\right)
 
-    On the runway before the nose gear unloads (θ = ω = 0) the integral winds up against the
-    nose gear, δe = K_q q_c + K_θ Θ(t): the pilot keeps pulling until the nose comes up, no faster
-    than the elevator rate limit (this part is a function of time, so the limit is exact:
-    :meth:`pull_limits`). At the nose-gear unload (t_rot) the attitude reference restarts from the actual
-    attitude (0) and the pull is kept as the bias δ_b = δe(t_rot) − K_q q_c(t_rot), so δe is
-    continuous. After lift-off
+    so the attitude settles on its reference without a steady error whatever the trim the airplane
+    needs. At the unload δ_trim is the pull (the nose-gear reaction vanishes where the main-gear
+    pitch acceleration does) and θ_ref = q_ref = 0, so δe is continuous. After lift-off
     (t_lof, τ = t − t_lof, smoother-step blend w = 10u³ − 15u⁴ + 6u⁵, u = min(τ / T_b, 1), with zero
-    rate and acceleration at both ends, so the pull after lift-off starts gently; θ_lof, ω_lof the
-    attitude and rate at lift-off, whose reference error is added to δ_b so δe stays continuous)
+    rate and acceleration at both ends; θ_lof, ω_lof the attitude and rate at lift-off)
 
     .. math::
 
         \\theta_{ref} = (1 - w)\\,\\theta_{lof} + w\\,[\\theta_T + K_V (V - V_T) + K_{VI} I_V], \\qquad
         I_V = \\int (V - V_T)\\,d\\tau \\approx (x - x_{lof}) + V_w\\tau - V_T\\tau
 
-    (the outer speed loop: pitch up when fast; its integral is again algebraic, the distance flown
+    (the outer speed loop: pitch up when fast; its integral is algebraic, the distance flown
     against the air minus V_T τ; the correction is bounded by :data:`SPEED_CORRECTION`), capped by
-    the tail clearance θ_lim + h_gear / l_tail; θ_air is not let below min(θ_lof, θ_T) (a slow
-    airplane near the ground is not pitched below its lift-off attitude);
-    q_ref = (1 − w) q_lof + (dw/dτ)(θ_air − θ_lof). Gains: :func:`design_gains` ([Etkin1996] §8,
-    [McRuer1974]).
+    the tail clearance θ_lim + Δθ_strut + h_gear / l_tail; θ_air is not let below min(θ_lof, θ_T) (a
+    slow airplane near the ground is not pitched below its lift-off attitude);
+    q_ref = (1 − w) q_lof + (dw/dτ)(θ_air − θ_lof); the tracking error the ground reference had at
+    lift-off, β = (1 − w)[K_q (q_g − ω_lof) + K_θ (θ_g − θ_lof)], fades out with the blend so that δe
+    stays continuous. Gains: :func:`design_gains` ([Etkin1996] §8, [McRuer1974]).
 
     The elevator *rate* is not an integrator state of the equations of motion: the command is a
     continuous function of the state and time (no steps at VR, at nose-gear unload or at
     lift-off); the pull on the runway is rate-limited exactly, after the nose-gear unload the rate
     is set by the closed-loop dynamics and measured against ``max_rate`` after each take-off
-    (:func:`elevator_usage`), reported as a plausibility finding.
+    (:func:`elevator_usage`), reported as a plausibility finding. δ_trim and the strut rise
+    Δθ_strut need the forces: :func:`tocert.dynamics.kernel.rotation_trim` computes them for the
+    kernel and for the equations of motion, which pass them to :meth:`command`.
 
     Parameters
     ----------
@@ -542,27 +546,29 @@ class RotationTechnique:
     def _ground_reference(self, t: float, t_rot: float, attitude_offset: float = 0.0) -> tuple[float, float]:
         """(θ_ref, q_ref) after the nose-gear unload at ``t_rot`` (times since VR).
 
-        θ_ref = s = Θ(t) − Θ(t_rot) up to θ_lim − b, then the smooth capture
-        θ_ref = s − (s − θ_lim + b)² / 4b, which reaches θ_lim with zero rate at s = θ_lim + b;
-        θ_lim is :attr:`attitude_limit` plus ``attitude_offset`` (strut extension).
+        The rate command ramps again from 0 at the unload: θ_ref = s = Θ(t − t_rot) up to θ_lim − b,
+        then the smooth capture θ_ref = s − (s − θ_lim + b)² / 4b, which reaches θ_lim with zero rate
+        at s = θ_lim + b; θ_lim is :attr:`attitude_limit` plus ``attitude_offset`` (strut extension).
         """
-        s = self.integral(t) - self.integral(t_rot)
+        tau = t - t_rot
+        s = self.integral(tau)
         lim, b = self.attitude_limit + attitude_offset, self.capture_band
         if s >= lim + b:
             return lim, 0.0
-        q = self.rate_command(t)
+        q = self.rate_command(tau)
         if s <= lim - b:
             return s, q
         e = s - lim + b
         return s - e * e / (4.0 * b), q * (1.0 - e / (2.0 * b))
 
     def limit_time(self, t_rot: float, offset: float = 0.0) -> float:
-        """Time since VR [s] at which Θ(t) − Θ(t_rot) reaches θ_lim + ``offset`` (kinks of the capture)."""
-        target = self.integral(t_rot) + self.attitude_limit + offset
+        """Time since VR [s] at which Θ(t − t_rot) reaches θ_lim + ``offset`` (kinks of the capture,
+        compressed-gear limit)."""
+        target = self.attitude_limit + offset
         q, T = self.pitch_rate, self.ramp_time
         if target <= q * T / 2.0:
-            return math.sqrt(2.0 * T * target / q)
-        return target / q + 0.5 * T
+            return t_rot + math.sqrt(2.0 * T * max(target, 0.0) / q)
+        return t_rot + target / q + 0.5 * T
 
     def blend_time(self, theta_lof: float, engine_out: bool) -> float:
         """T_b [s] of the smoother-step blend from θ_lof to θ_T ± the largest speed correction, whose
@@ -571,33 +577,34 @@ class RotationTechnique:
         return max(1.0, 1.875 * (abs(target - theta_lof) + SPEED_CORRECTION) / self.pitch_rate)
 
     def command(self, t: float, y: Any, events: Mapping[str, LawEvent], engine_out: bool,
-                headwind: float, attitude_offset: float = 0.0) -> float:
+                headwind: float, trim: float = 0.0, attitude_offset: float = 0.0) -> float:
         """Elevator command δe [rad] at ``t`` [s] since VR in state ``y`` (x, z, u, w, θ, ω).
 
-        ``attitude_offset`` [rad] raises the attitude limit by the rise of the tail-strike attitude
-        with the main-gear strut extension (:func:`tocert.dynamics.kernel.tail_strike_offset`): on
-        the main gear at the extension under the current load, in the air fully extended; the
-        equations of motion supply it (:meth:`tocert.dynamics.equations.EquationsOfMotion.forces`).
+        ``trim`` [rad] is the static trim elevator at this state and ``attitude_offset`` [rad] the rise
+        of the tail-strike attitude with the main-gear strut extension, both from
+        :func:`tocert.dynamics.kernel.rotation_trim` (the equations of motion supply them: they need
+        the forces).
         """
         theta, omega = y[4], y[5]
         rot = events.get(ROTATION_START)
         if rot is None:
             return self.pull(t)
         t_rot = rot.t
-        bias = self.pull(t_rot) - self.k_q * self.rate_command(t_rot)
         lof = events.get(LIFTOFF)
+        lim = self.attitude_limit + attitude_offset
+        bias = 0.0
         if lof is None:
             th_ref, q_ref = self._ground_reference(t, t_rot, attitude_offset)
         else:
             th_g, q_g = self._ground_reference(lof.t, t_rot, attitude_offset)
             th_lof, q_lof = lof.state[4], lof.state[5]
-            # the reference restarts from the lift-off attitude and rate; the error it had is kept
-            # in the bias, so that δe is continuous (the elevator that held the attitude)
-            bias += self.k_q * (q_g - q_lof) + self.k_theta * (th_g - th_lof)
             tau = t - lof.t
             t_b = self.blend_time(th_lof, engine_out)
             u = min(max(tau, 0.0) / t_b, 1.0)
             w, dw = u * u * u * (10.0 + u * (6.0 * u - 15.0)), 30.0 * u * u * (1.0 - u) ** 2 / t_b  # smoother step
+            # the reference restarts from the lift-off attitude and rate; the error it had fades out
+            # with the blend, so that δe is continuous at lift-off
+            bias = (1.0 - w) * (self.k_q * (q_g - q_lof) + self.k_theta * (th_g - th_lof))
             v_t = self.target_speed_oei if engine_out else self.target_speed_aeo
             th_t = self.target_attitude_oei if engine_out else self.target_attitude_aeo
             ua = y[2] + headwind
@@ -608,9 +615,9 @@ class RotationTechnique:
             th_air = max(th_t + dth, min(th_lof, th_t))  # never below the lift-off attitude
             th_ref = (1.0 - w) * th_lof + w * th_air
             h_gear = y[1] - (self.cg_height * math.cos(theta) + self.cg_ahead * math.sin(theta))
-            th_ref = min(max(th_ref, 0.0), self.attitude_limit + attitude_offset + max(h_gear, 0.0) / self.tail_arm)
+            th_ref = min(max(th_ref, 0.0), lim + max(h_gear, 0.0) / self.tail_arm)
             q_ref = (1.0 - w) * q_lof + dw * (th_air - th_lof)
-        de = bias + self.k_q * (q_ref - omega) + self.k_theta * (th_ref - theta)
+        de = trim + bias + self.k_q * (q_ref - omega) + self.k_theta * (th_ref - theta)
         return min(max(de, self.min_deflection), self.max_deflection)
 
     # ------------------------------------------------------------------ law protocol
@@ -625,6 +632,7 @@ class RotationTechnique:
         out.update(b for b in (t_c, t_2) if 0.0 < b < math.inf)
         rot = events.get(ROTATION_START)
         if rot is not None:
+            out.add(rot.t + self.ramp_time)
             out.add(self.limit_time(rot.t, -self.capture_band))
             out.add(self.limit_time(rot.t, self.capture_band))
             lof = events.get(LIFTOFF)
@@ -718,7 +726,9 @@ def design_gains(airplane: Any, env: Any, v_tas: float, bandwidth: float, dampin
 
     .. math:: I s^2 + (M_\\delta K_q - M_q) s + (M_\\delta K_\\theta - M_\\alpha)
 
-    which is set to I (s² + 2ζω_n s + ω_n²): K_θ = (I ω_n² + M_α) / M_δ, K_q = (2ζω_n I + M_q) / M_δ.
+    with the static moment (M_α θ and the rest of eq 2.18 at zero rate) fed forward by the trim
+    elevator of :class:`RotationTechnique`, so that the loop sees I s² + (M_δ K_q − M_q) s + M_δ K_θ;
+    it is set to I (s² + 2ζω_n s + ω_n²): K_θ = I ω_n² / M_δ, K_q = (2ζω_n I + M_q) / M_δ.
     ω_n is the pilot's crossover frequency of the attitude loop (the crossover model of
     [McRuer1974]: the pilot adapts so that the open loop is ω_c e^{−τs}/s near ω_c). The outer
     speed loop acts through the flight path, V̇ ≈ −g Δθ, at ω_V = :data:`SPEED_LOOP_FREQUENCY`:
@@ -740,7 +750,7 @@ def design_gains(airplane: Any, env: Any, v_tas: float, bandwidth: float, dampin
     if not m_de > 0.0:
         raise ValueError(f"the closed-loop pilot needs a nose-up elevator power CM_de > 0 (CM_de = {co.CM_de!r})")
     wn = bandwidth
-    k_theta = max((inertia * wn * wn + m_a) / m_de, 0.0)
+    k_theta = inertia * wn * wn / m_de
     k_q = max((2.0 * damping * wn * inertia + m_q) / m_de, 0.0)
     wv = SPEED_LOOP_FREQUENCY
     return PilotGains(k_q=k_q, k_theta=k_theta, k_v=2.0 * damping * wv / G0, k_vi=0.0,

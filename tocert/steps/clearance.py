@@ -13,9 +13,10 @@ take-off of ``takeoff_aeo``, the scenarios that bound a tail strike:
     requires the OEI take-off rotated at VR − 5 kt; early rotation raises the lift-off pitch by
     about 1° per 5 kt ([Boeing1986]).
 ``over_rotation``
-    all engines, elevator deflection δeR + ``elevator_increment`` (over-rotation, a reasonably
-    expected variation of FAR 25.107(e)(4)). Stand-in for the largest δeR of the VR/δeR study
-    until that study exists.
+    all engines, over-rotation (a reasonably expected variation of FAR 25.107(e)(4)): the
+    closed-loop pilot rotates ``pitch_rate_increment`` faster than the technique (1-2 deg/s faster
+    adds about 1 deg of lift-off attitude, [Boeing1986]); an open-loop law flies δeR +
+    ``elevator_increment``.
 ``aft_cg``
     all engines, CG ``cg_range`` aft of the case's CG: the main gear is closer behind the CG
     (d_c − Δx, nose arm l_n + Δx), the weight's restoring moment about the main gear is smaller
@@ -34,7 +35,9 @@ option                              default   meaning
 ==================================  ========  ===========================================
 ``min_clearance``                   0 m       required height z_min of the contour above the runway
 ``early_rotation``                  5 kt      VR decrement of the early-rotation scenarios
-``elevator_increment``              3 deg     δeR increment of the over-rotation scenario
+``elevator_increment``              3 deg     δeR increment of the over-rotation scenario (open-loop law)
+``pitch_rate_increment``            1.5 deg/s rotation-rate increment of the over-rotation scenario
+                                              (closed-loop pilot: rotating 1-2 deg/s faster, [Boeing1986])
 ``cg_range``                        0.3 m     aft shift of the CG for the aft-CG scenario
 ``engine_failure_before_rotation``  1 kt      VEF below the rotation speed (OEI scenarios)
 ``windmilling_cd0``                 0         drag coefficient of the windmilling engine, on S
@@ -52,13 +55,15 @@ from dataclasses import replace
 import pandas as pd
 
 from ..airplane.aero import AnalyticAero
+from ..airplane.model import Airplane
 from ..case.loader import CaseError
 from ..case.options import TailClearanceSettings
 from ..certification import far25
 from ..certification.evidence import SILHOUETTE, TAIL_CLEARANCE_SCENARIOS, Evidence, FigureCaption, figure_id, table_id
 from ..certification.far25 import Finding
 from ..constants import G0, KNOT
-from ..dynamics.simulate import Trajectory, simulate_takeoff
+from ..dynamics.pilot import ElevatorLaw, RotationTechnique
+from ..dynamics.simulate import Procedure, Trajectory, simulate_takeoff
 from ..performance.clearance import (
     ClearanceResult,
     LowerContour,
@@ -86,6 +91,20 @@ def history(traj: Trajectory, *, strut_extension: float, static_main_gear_load: 
     x0 = float(f["x_gear"].iloc[0])
     return PitchHistory(t=f["t"].to_numpy(), x_ref=f["x_gear"].to_numpy() - x0, z_ref=z,
                         theta=f["theta"].to_numpy())
+
+
+def over_rotation(pilot: ElevatorLaw, opt: TailClearanceSettings, airplane: Airplane,
+                  procedure: Procedure) -> tuple[str, Airplane, ElevatorLaw, Procedure]:
+    """(label, airplane, pilot, procedure) of the over-rotation scenario (FAR 25.107(e)(4)): the
+    closed-loop pilot rotating ``opt.pitch_rate_increment`` faster, an open-loop law at δeR +
+    ``opt.elevator_increment``."""
+    if isinstance(pilot, RotationTechnique):
+        inc = math.degrees(opt.pitch_rate_increment)
+        return (f"AEO, rotation {inc:g}°/s faster (25.107(e)(4))", airplane,
+                replace(pilot, pitch_rate=pilot.pitch_rate + opt.pitch_rate_increment), procedure)
+    ddeg = math.degrees(opt.elevator_increment)
+    return (f"AEO, δeR + {ddeg:g}° (25.107(e)(4))", airplane,
+            pilot.with_deflection(pilot.deflection_r + opt.elevator_increment), procedure)
 
 
 def shift_cg_aft(airplane, dx: float):
@@ -152,15 +171,13 @@ class TailClearance(Step):
         if w:
             warnings.append(w)
         kt = KNOT
-        ddeg = math.degrees(opt.elevator_increment)
         # id → (label, airplane, pilot, procedure)
         specs: dict[str, tuple] = {
             "oei": (f"OEI, VR (VEF = VR − {dv_ef / kt:g} kt)", a, p.pilot, oei(vr)),
             "aeo_early": (f"AEO, VR − {dv_early / kt:g} kt", a, p.pilot,
                           replace(p.procedure, rotation_speed=vr - dv_early)),
             "oei_early": (f"OEI, VR − {dv_early / kt:g} kt (25.107(e)(3))", a, p.pilot, oei(vr - dv_early)),
-            "over_rotation": (f"AEO, δeR + {ddeg:g}° (25.107(e)(4))", a,
-                              p.pilot.with_deflection(p.pilot.deflection_r + opt.elevator_increment), p.procedure),
+            "over_rotation": over_rotation(p.pilot, opt, a, p.procedure),
             "aft_cg": (f"AEO, CG {opt.cg_range:g} m aft", aft, p.pilot, p.procedure),
         }
         study = ctx.optional_record("rotation_study", RotationStudy)
