@@ -310,7 +310,8 @@ def solver_settings(case: Case) -> SolverSettings:
 
     s = case.model.solver
     return SolverSettings(method=s.method, rtol=s.rtol, atol=s.atol, max_time=to_si(s.max_time),
-                          output_interval=to_si(s.output_interval))
+                          output_interval=to_si(s.output_interval), max_evaluations=s.max_evaluations,
+                          max_wall_time=to_si(s.max_wall_time))
 
 
 def v1_solver_settings(case: Case) -> V1SolverSettings:

@@ -176,6 +176,9 @@ PositiveTime = Annotated[Q, QuantitySpec("[time]", "1 s", positive=True, hi="600
                                          description="time > 0 with unit (s)")]
 MaxTime = Annotated[Q, QuantitySpec("[time]", "300 s", lo="1 s", hi="3600 s",
                                     description="simulated time with unit (s)")]
+#: wall-time budget of one simulation (SolverSettings.max_wall_time)
+WallTime = Annotated[Q, QuantitySpec("[time]", "60 s", lo="0.1 s", hi="3600 s",
+                                     description="wall-time budget with unit (s)")]
 #: the trajectory tables are sampled at this interval: below 1 ms they would take gigabytes
 OutputInterval = Annotated[Q, QuantitySpec("[time]", "0.05 s", lo="1 ms", hi="10 s",
                                            description="output interval with unit (s)")]
@@ -540,6 +543,11 @@ class Solver(Strict):
     max_time: MaxTime = "300 s"  # type: ignore[assignment]
     #: spacing of the output samples of the trajectory tables (≥ 1 ms)
     output_interval: OutputInterval = "0.05 s"  # type: ignore[assignment]
+    #: budget of right-hand-side evaluations of one simulation (a take-off takes about 3 000):
+    #: past it the simulation ends with outcome ``timeout``
+    max_evaluations: Annotated[int, Field(ge=100, le=10**9)] = 2_000_000
+    #: wall-time budget of one simulation: past it the outcome is ``timeout``
+    max_wall_time: WallTime = "60 s"  # type: ignore[assignment]
 
 
 class AnalysisStep(Strict):

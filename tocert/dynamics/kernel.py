@@ -35,7 +35,9 @@ from __future__ import annotations
 import functools
 import math
 import threading
+import time
 from collections.abc import Callable
+from contextlib import contextmanager
 from typing import Any, Literal
 
 import numpy as np
@@ -60,6 +62,8 @@ def _compile_all() -> None:
         except ImportError:  # pragma: no cover - numba is a dependency
             numba = None  # type: ignore[assignment]
         namespace = globals()
+        if numba is not None:
+            namespace["objmode"] = numba.objmode  # the wall clock of _clock
         for name, fn, inline in _PENDING:
             namespace[name] = fn if numba is None else njit_cached(fn, inline)
         _PENDING.clear()
@@ -170,13 +174,20 @@ EVENT_NAME = np.array([N_ACC_ZERO, N_ENGINE_FAILURE, N_VR, N_ROTATION_START, N_L
                        N_TAIL_STRIKE, N_NOSE_RECONTACT, N_SCREEN, N_GROUND_RECONTACT, N_TAIL_STRIKE, N_V1,
                        N_V1, -1, N_PEAK, N_STOP], dtype=np.int64)
 
-#: take-off outcomes (code -> key of :data:`tocert.dynamics.simulate.OUTCOMES`)
+#: take-off outcomes (code -> key of :data:`tocert.dynamics.simulate.OUTCOMES`); the last two are
+#: ``timeout`` too: the simulation's evaluation budget or wall-time budget ran out
 TAKEOFF_OUTCOMES = ("screen_height", "vr_not_reached", "no_liftoff", "no_rotation", "tail_strike",
-                    "ground_recontact", "timeout")
+                    "ground_recontact", "timeout", "timeout", "timeout")
 O_COMPLETED, O_VR_NOT_REACHED, O_NO_LIFTOFF, O_NO_ROTATION, O_TAIL_STRIKE, O_GROUND_RECONTACT, O_TIMEOUT = range(7)
-#: rejected take-off outcomes
-STOP_OUTCOMES = ("stopped", "vef_not_reached", "timeout", "at_v1")
+O_EVALUATIONS, O_WALL = 7, 8
+#: rejected take-off outcomes (the last two: the budgets ran out, as for the take-off)
+STOP_OUTCOMES = ("stopped", "vef_not_reached", "timeout", "at_v1", "timeout", "timeout")
 O_STOPPED, O_VEF_NOT_REACHED, O_STOP_TIMEOUT, O_AT_V1 = range(4)
+O_STOP_EVALUATIONS, O_STOP_WALL = 4, 5
+#: :func:`_segment` status of a budget that ran out: right-hand-side evaluations, wall time
+ST_EVALUATIONS, ST_WALL = 2, 3
+#: steps between two readings of the wall clock in :func:`_segment`
+CLOCK_EVERY = 64
 #: integration failure (step size below the round-off limit)
 O_FAILED = -1
 
@@ -190,9 +201,10 @@ NQ = 5
 (T_VEF, T_V1, T_RECOG, T_FAILED, T_WCD0, T_IDLE, T_MU_B, T_MU_NOSE, T_SPOILER_CD0, T_LIFT_DUMP, T_REVERSE,
  T_KEEP, T_UNTIL_V1, T_NBRAKE, T_BRAKE) = range(15)
 NT = T_BRAKE + MAX_BRAKE
-# settings: rtol, atol, max time, output interval (<= 0: no samples), max step, ground max step
-X_RTOL, X_ATOL, X_TMAX, X_DT, X_MAX_STEP, X_GROUND_STEP = range(6)
-NX = 6
+# settings: rtol, atol, max time, output interval (<= 0: no samples), max step, ground max step, the budgets
+# of one simulation: right-hand-side evaluations, wall time [s] (<= 0: none)
+X_RTOL, X_ATOL, X_TMAX, X_DT, X_MAX_STEP, X_GROUND_STEP, X_MAX_EVAL, X_MAX_WALL = range(8)
+NX = 8
 
 # ----------------------------------------------------------------------- DOP853 coefficients
 # Dormand & Prince 8(5,3) with the 7th-degree dense output (Hairer, Nørsett & Wanner 1993,
@@ -1161,6 +1173,31 @@ def _locate(code, ta, tb, xtol, F, t_old, h, y_old, seg, W, L, evp, ytmp, scratc
     return xcur
 
 
+@contextmanager
+def objmode(**_types: str) -> Any:
+    """Stand-in for ``numba.objmode`` when the kernel runs as plain Python (:func:`_compile_all`
+    puts numba's in its place before compiling)."""
+    yield
+
+
+@_jit
+def _clock():
+    """The monotonic wall clock [s] (numba's object mode: a few microseconds, read every
+    :data:`CLOCK_EVERY` steps)."""
+    with objmode(now="float64"):
+        now = time.monotonic()
+    return now
+
+
+@_jit
+def _deadline(xs):
+    """The wall-clock time at which a simulation started now runs out of its wall-time budget
+    (``inf``: no budget)."""
+    if xs[X_MAX_WALL] > 0.0:
+        return _clock() + xs[X_MAX_WALL]
+    return math.inf
+
+
 @_inline
 def _push_row(rows, nrow):
     """Room for one more row (the buffer doubles when full)."""
@@ -1172,7 +1209,8 @@ def _push_row(rows, nrow):
 
 
 @_jit
-def _segment(seg, t0, y0, t_bound, max_step, rtol, atol, codes, dirs, nev, evp, W, L, out_dt, rows, nrow, dbuf):
+def _segment(seg, t0, y0, t_bound, max_step, rtol, atol, codes, dirs, nev, evp, W, L, out_dt, rows, nrow, dbuf,
+             budget, deadline):
     """Integrate one segment with DOP853 from (t0, y0) to ``t_bound`` or the first event.
 
     The step-size control and initial step are those of SciPy's DOP853; events are detected by
@@ -1182,10 +1220,15 @@ def _segment(seg, t0, y0, t_bound, max_step, rtol, atol, codes, dirs, nev, evp, 
     a ``dbuf`` of more than one column every step's dense output is kept in it (rows: t_old, h,
     y_old, F). (No literal arguments at the call sites: numba would compile one copy per literal.)
 
+    The simulation's budgets: the integration stops before a step once ``budget`` right-hand-side
+    evaluations are spent, or when the wall clock (read every :data:`CLOCK_EVERY` steps) is past
+    ``deadline`` (:func:`_deadline`; ``inf``: never).
+
     Returns
     -------
     (status, t_last, y_last, hit code or -1, rhs evaluations, rows, nrow, dbuf, nd); status 0:
-    reached ``t_bound``, 1: event, -1: step size below the round-off limit
+    reached ``t_bound``, 1: event, -1: step size below the round-off limit, :data:`ST_EVALUATIONS`
+    / :data:`ST_WALL`: a budget ran out at (t_last, y_last)
     """
     n = y0.size
     store_dense = dbuf.shape[1] > 1
@@ -1219,7 +1262,13 @@ def _segment(seg, t0, y0, t_bound, max_step, rtol, atol, codes, dirs, nev, evp, 
     y_last = y.copy()
     if t0 == t_bound:
         return 0, t0, y_last, -1, nfev, rows, nrow, dbuf, nd
+    n_step = 0
     while True:
+        if nfev >= budget:
+            return ST_EVALUATIONS, t, y, -1, nfev, rows, nrow, dbuf, nd
+        if n_step % CLOCK_EVERY == 0 and deadline < math.inf and _clock() > deadline:
+            return ST_WALL, t, y, -1, nfev, rows, nrow, dbuf, nd
+        n_step += 1
         min_step = 10 * abs(np.nextafter(t, math.inf) - t)
         if h_abs > max_step:
             h_abs = max_step
@@ -1393,6 +1442,7 @@ def run_takeoff(W, L, proc, xs, has_start, t_start, y_start, rows):
     P, LP = W, L
     rtol, atol, t_max, out_dt = xs[X_RTOL], xs[X_ATOL], xs[X_TMAX], xs[X_DT]
     ground_step = xs[X_GROUND_STEP]
+    deadline = _deadline(xs)
     nrow = 0
     n_rhs = 0
     seg = _new_segment(GROUND, P[P_NENG], P[P_MU_ROLL], 1.0)
@@ -1458,10 +1508,15 @@ def run_takeoff(W, L, proc, xs, has_start, t_start, y_start, rows):
             hit = E_VR
         else:
             status, t, y, hit, nf, rows, nrow, dbuf, _nd = _segment(
-                seg, t, y, t_end, max_step, rtol, atol, codes, dirs, nev, evp, W, L, out_dt, rows, nrow, dbuf)
+                seg, t, y, t_end, max_step, rtol, atol, codes, dirs, nev, evp, W, L, out_dt, rows, nrow, dbuf,
+                xs[X_MAX_EVAL] - n_rhs, deadline)
             n_rhs += nf
             if status < 0:
                 return O_FAILED, n_rhs, rows, nrow
+            if status == ST_EVALUATIONS:
+                return O_EVALUATIONS, n_rhs, rows, nrow
+            if status == ST_WALL:
+                return O_WALL, n_rhs, rows, nrow
         if hit < 0:
             if t >= t_max - 1e-9:
                 if phase == GROUND:
@@ -1549,6 +1604,7 @@ def run_stop(W, L, tp, act_codes, act_delays, xs, has_start, t_start, y_start, r
     rtol, atol, t_max = xs[X_RTOL], xs[X_ATOL], xs[X_TMAX]
     out_dt = xs[X_DT] if tp[T_KEEP] != 0.0 else 0.0
     ground_step = xs[X_GROUND_STEP]
+    deadline = _deadline(xs)
     nrow = 0
     n_rhs = 0
     seg = _new_segment(GROUND, P[P_NENG], P[P_MU_ROLL], 0.0)
@@ -1620,10 +1676,15 @@ def run_stop(W, L, tp, act_codes, act_delays, xs, has_start, t_start, y_start, r
             codes[nev], dirs[nev] = E_STOP, -1.0
             nev += 1
         status, t, y, hit, nf, rows, nrow, dbuf, _nd = _segment(
-            seg, t, y, t_max, ground_step, rtol, atol, codes, dirs, nev, evp, W, L, out_dt, rows, nrow, dbuf)
+            seg, t, y, t_max, ground_step, rtol, atol, codes, dirs, nev, evp, W, L, out_dt, rows, nrow, dbuf,
+            xs[X_MAX_EVAL] - n_rhs, deadline)
         n_rhs += nf
         if status < 0:
             return O_FAILED, n_rhs, t_v1, rows, nrow
+        if status == ST_EVALUATIONS:
+            return O_STOP_EVALUATIONS, n_rhs, t_v1, rows, nrow
+        if status == ST_WALL:
+            return O_STOP_WALL, n_rhs, t_v1, rows, nrow
         if hit < 0:
             return O_STOP_TIMEOUT, n_rhs, t_v1, rows, nrow
         if hit == E_ACC0:
@@ -1658,7 +1719,8 @@ def run_stop(W, L, tp, act_codes, act_delays, xs, has_start, t_start, y_start, r
 def run_prefix(W, L, vr_tas, xs):
     """The all-engines ground roll from brake release to VR with every step's dense output kept.
 
-    Returns (status, reached VR, t_end, y_end, rhs evaluations, dense buffer, number of steps).
+    Returns (status, reached VR, t_end, y_end, rhs evaluations, dense buffer, number of steps);
+    status as :func:`_segment`'s (a budget that ran out: :data:`ST_EVALUATIONS`, :data:`ST_WALL`).
     """
     P = W
     seg = _new_segment(GROUND, P[P_NENG], P[P_MU_ROLL], 1.0)
@@ -1672,7 +1734,7 @@ def run_prefix(W, L, vr_tas, xs):
     dbuf = np.empty((64, 2 + 8 * 6))
     status, t, y_end, hit, nf, rows, _nrow, dbuf, nd = _segment(
         seg, 0.0, y, xs[X_TMAX], xs[X_GROUND_STEP], xs[X_RTOL], xs[X_ATOL], codes, dirs, codes.size, evp, W, L, 0.0,
-        rows, rows.shape[0], dbuf)
+        rows, rows.shape[0], dbuf, xs[X_MAX_EVAL], _deadline(xs))
     return status, hit == E_VR, t, y_end, nf, dbuf, nd
 
 

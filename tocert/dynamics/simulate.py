@@ -18,7 +18,11 @@ The thesis' explicit Euler scheme with Δt = 1 ms (§3.1-3.2, eqs 3.4-3.13 [Bian
 is kept as ``integrator="euler"``, a reference for the tests.
 
 An impossible take-off is a result, not an exception: :attr:`Trajectory.outcome` says what
-happened (``screen_height`` when the take-off was completed).
+happened (``screen_height`` when the take-off was completed). So is a pathological one: each
+simulation has a budget of right-hand-side evaluations and of wall time
+(``SolverSettings.max_evaluations``, ``max_wall_time``), in the kernel and in the reference; when
+either runs out the outcome is ``timeout`` and :attr:`Trajectory.message` says which budget and
+where, instead of the integration spinning on.
 """
 
 from __future__ import annotations
@@ -47,7 +51,7 @@ OUTCOMES = {
     "no_rotation": "the elevator cannot unload the nose gear before the simulated time runs out",
     "tail_strike": "tail strike: the rear fuselage touches the runway",
     "ground_recontact": "settles back onto the runway after lift-off",
-    "timeout": "did not reach the screen height within the simulated time",
+    "timeout": "did not reach the screen height within the simulated time or the solver's budget",
 }
 
 
@@ -88,6 +92,13 @@ class SolverSettings:
     #: (speeds, nose-gear unload, standstill, times) are monotone, so the V1/BFL solvers use a long
     #: step there (opt-in: the default keeps the take-off integration unchanged)
     ground_max_step: float | None = None
+    #: budget of right-hand-side evaluations of one simulation (a take-off takes about 3 000; the
+    #: simulated time of 300 s at the largest step at least 15 000): past it the outcome is
+    #: ``timeout``, not an integration creeping on with ever smaller steps
+    max_evaluations: int = 2_000_000
+    #: wall-time budget of one simulation [s] (``0``: none), the backstop of the evaluation budget
+    #: for slow right-hand sides (the reference integrator); then too the outcome is ``timeout``
+    max_wall_time: float = 60.0
 
     def step_limit(self, phase: str) -> float:
         """Largest integration step [s] of a phase."""
@@ -108,9 +119,18 @@ class SolverSettings:
         return self.method
 
     def kernel_array(self) -> np.ndarray:
-        """The kernel's settings array (rtol, atol, max time, output interval, max steps)."""
+        """The kernel's settings array (rtol, atol, max time, output interval, max steps, budgets)."""
         dt = self.output_interval if self.output_interval < self.max_time else 0.0
-        return np.array([self.rtol, self.atol, self.max_time, dt, self.max_step, self.step_limit(GROUND)])
+        return np.array([self.rtol, self.atol, self.max_time, dt, self.max_step, self.step_limit(GROUND),
+                         float(self.max_evaluations), self.max_wall_time])
+
+    def budget_message(self, wall: bool, n_rhs: int, t: float) -> str:
+        """Why a simulation stopped with outcome ``timeout`` on a budget (the evaluations or the wall time)."""
+        if wall:
+            spent = f"the wall-time budget of {self.max_wall_time:g} s (solver.max_wall_time)"
+        else:
+            spent = f"the budget of {self.max_evaluations} right-hand-side evaluations (solver.max_evaluations)"
+        return f"the solver stopped past t = {t:.3g} s: {spent} ran out after {n_rhs} evaluations"
 
     def describe(self) -> str:
         """One line for reports: integrator, tolerances, steps, output interval."""
@@ -162,22 +182,23 @@ class Trajectory:
         ``rotation_start``, ``liftoff``, ``screen_height`` …)
     outcome : ``screen_height`` when completed, else a key of :data:`OUTCOMES`
     n_rhs : number of right-hand-side evaluations (cost)
+    note : what :attr:`message` says instead of the outcome's text (a budget that ran out), or ``""``
 
     Parameters
     ----------
-    frame, events, outcome, n_rhs : as the attributes (``frame`` may be ``None`` with ``rows``)
+    frame, events, outcome, n_rhs, note : as the attributes (``frame`` may be ``None`` with ``rows``)
     rows : the kernel's rows (:data:`tocert.dynamics.kernel.COLUMNS` plus phase and event codes)
         in the order they were recorded; :meth:`value_at` reads them without building the frame
     """
 
-    __slots__ = ("_frame", "_rows", "events", "n_rhs", "outcome")
+    __slots__ = ("_frame", "_rows", "events", "n_rhs", "note", "outcome")
 
     def __init__(self, frame: pd.DataFrame | None, events: dict[str, EventRecord], outcome: str, n_rhs: int = 0,
-                 *, rows: np.ndarray | None = None) -> None:
+                 *, rows: np.ndarray | None = None, note: str = "") -> None:
         if frame is None and rows is None:
             raise ValueError("Trajectory needs a frame or the kernel's rows")
         self._frame, self._rows = frame, rows
-        self.events, self.outcome, self.n_rhs = events, outcome, n_rhs
+        self.events, self.outcome, self.n_rhs, self.note = events, outcome, n_rhs, note
 
     @property
     def frame(self) -> pd.DataFrame:
@@ -192,7 +213,7 @@ class Trajectory:
 
     @property
     def message(self) -> str:
-        return OUTCOMES[self.outcome]
+        return self.note or OUTCOMES[self.outcome]
 
     def value_at(self, event: str, column: str) -> float:
         """A column of the trajectory at an event (``nan`` if the event did not happen)."""
@@ -264,6 +285,7 @@ class _Run:
         self.samples: list[dict] = []
         self.events: dict[str, EventRecord] = {}
         self.n_rhs = 0
+        self.budget = _Budget(settings)
         self.vr_tas = env.tas(proc.rotation_speed)
         self.vef_tas = None if proc.engine_failure_speed is None else env.tas(proc.engine_failure_speed)
         self.gear = eom.airplane.gear
@@ -308,8 +330,11 @@ class _Run:
         events = self.events_for(seg)
         fun = self.eom.rhs
 
+        budget = self.budget
+
         def f(t, y):
             self.n_rhs += 1
+            budget.spend(self.n_rhs, t)
             return fun(t, y, seg)
 
         dt_out = self.settings.output_interval
@@ -370,6 +395,13 @@ class _Run:
 
     # ---------------------------------------------------------------- driver
     def run(self) -> str:
+        """The outcome of the take-off; ``timeout`` when a budget ran out (:attr:`budget` says which)."""
+        try:
+            return self._run()
+        except _BudgetSpent:
+            return "timeout"
+
+    def _run(self) -> str:
         eom, proc = self.eom, self.proc
         n = eom.airplane.engines.count
         mu = self.env.rolling_friction
@@ -474,7 +506,31 @@ def simulate_takeoff(airplane: Airplane, env: Environment, pilot: ElevatorLaw, p
     run = _Run(EquationsOfMotion(airplane, env, pilot), env, procedure, settings, integrator, start)
     outcome = run.run()
     frame = pd.DataFrame(sorted(run.samples, key=_sample_order))
-    return Trajectory(frame=frame, events=run.events, outcome=outcome, n_rhs=run.n_rhs)
+    return Trajectory(frame=frame, events=run.events, outcome=outcome, n_rhs=run.n_rhs, note=run.budget.message)
+
+
+class _BudgetSpent(Exception):
+    """Raised inside the reference integrator's right-hand side when a budget of the simulation ran out."""
+
+
+class _Budget:
+    """The evaluation and wall-time budgets of one reference simulation (the kernel's are in
+    :func:`tocert.dynamics.kernel._segment`): :meth:`spend` raises :class:`_BudgetSpent` past either."""
+
+    def __init__(self, settings: SolverSettings) -> None:
+        import time
+
+        self.settings, self._clock = settings, time.monotonic
+        wall = settings.max_wall_time
+        self.deadline = self._clock() + wall if wall > 0 else math.inf
+        self.message = ""
+
+    def spend(self, n_rhs: int, t: float) -> None:
+        """Account for ``n_rhs`` evaluations so far, at time ``t`` of the simulation."""
+        over = n_rhs > self.settings.max_evaluations
+        if over or (n_rhs % K.CLOCK_EVERY == 0 and self._clock() > self.deadline):
+            self.message = self.settings.budget_message(not over, n_rhs, float(t))
+            raise _BudgetSpent
 
 
 def _row_capacity(settings: SolverSettings, samples: bool) -> int:
@@ -501,7 +557,10 @@ def _kernel_takeoff(md, env: Environment, procedure: Procedure, settings: Solver
     if code == K.O_FAILED:
         raise RuntimeError("the take-off kernel failed: step size below the round-off limit")
     rows = rows[:nrow] if 2 * nrow > rows.shape[0] else rows[:nrow].copy()  # do not hold a large buffer
-    return Trajectory(None, _event_records(rows), K.TAKEOFF_OUTCOMES[code], int(n_rhs), rows=rows)
+    note = ""
+    if code in (K.O_EVALUATIONS, K.O_WALL):
+        note = settings.budget_message(code == K.O_WALL, int(n_rhs), float(rows[:, 0].max()))
+    return Trajectory(None, _event_records(rows), K.TAKEOFF_OUTCOMES[code], int(n_rhs), rows=rows, note=note)
 
 
 # --------------------------------------------------------------------------------------------
@@ -522,6 +581,8 @@ class GroundRollPrefix:
     reached_vr : whether the prefix reached VR
     headwind : headwind of the environment [m/s] (airspeed = u + headwind on the ground)
     n_rhs : right-hand-side evaluations spent on the prefix
+    note : why the prefix stopped short of VR when a budget of the solver ran out
+        (:meth:`SolverSettings.budget_message`), else ``""``
     """
 
     t_end: float
@@ -532,6 +593,7 @@ class GroundRollPrefix:
     _sol: Any
     #: the kernel's dense output (steps × (t_old, h, y_old, F)) when the kernel integrated it
     _dense: np.ndarray | None = None
+    note: str = ""
 
     @property
     def max_airspeed(self) -> float:
@@ -587,9 +649,13 @@ def ground_roll_prefix(airplane: Airplane, env: Environment, pilot: ElevatorLaw,
                 *md, env.tas(procedure.rotation_speed), settings.kernel_array())
             if status < 0:
                 raise RuntimeError("the take-off kernel failed on the ground roll: step size below the round-off limit")
+            note = ""
+            if status in (K.ST_EVALUATIONS, K.ST_WALL):
+                reached = False
+                note = settings.budget_message(status == K.ST_WALL, int(n_rhs), float(t_end))
             dense = dense[:nd]
             return GroundRollPrefix(float(t_end), y_end, bool(reached), env.headwind, int(n_rhs),
-                                    _KernelDense(dense, float(t_end)), dense)
+                                    _KernelDense(dense, float(t_end)), dense, note)
     from scipy.integrate import solve_ivp
 
     eom = EquationsOfMotion(airplane, env, pilot)
@@ -598,19 +664,24 @@ def ground_roll_prefix(airplane: Airplane, env: Environment, pilot: ElevatorLaw,
     vr_tas = env.tas(procedure.rotation_speed)
     vw = env.headwind
     count = [0]
+    budget = _Budget(settings)
 
     def f(t, y):
         count[0] += 1
+        budget.spend(count[0], t)
         return eom.rhs(t, y, seg)
 
     ev_vr = _event(lambda t, y: y[2] + vw - vr_tas, direction=1, name="VR")
     ev_acc = _event(lambda t, y: eom.rhs(t, y, seg)[2] if y[2] > 0 else 1.0, direction=-1,
                     name="acceleration_zero")
     y0 = np.array([0.0, eom.hc, 0.0, 0.0, 0.0, 0.0])
-    sol = solve_ivp(f, (0.0, settings.max_time), y0, method=settings.ivp_method,  # type: ignore[call-overload]
-                    rtol=settings.rtol,
-                    atol=settings.atol, events=[ev_vr, ev_acc], dense_output=True,
-                    max_step=settings.step_limit(GROUND))
+    try:
+        sol = solve_ivp(f, (0.0, settings.max_time), y0, method=settings.ivp_method,  # type: ignore[call-overload]
+                        rtol=settings.rtol,
+                        atol=settings.atol, events=[ev_vr, ev_acc], dense_output=True,
+                        max_step=settings.step_limit(GROUND))
+    except _BudgetSpent:  # no VR: the field-length solver says why
+        return GroundRollPrefix(0.0, y0, False, vw, count[0], lambda t: y0.copy(), None, budget.message)
     if sol.status == -1:
         raise RuntimeError(f"solve_ivp failed on the ground roll at t = {sol.t[-1]:.3f} s: {sol.message}")
     reached = len(sol.t_events[0]) > 0
@@ -630,7 +701,7 @@ STOPPED = "stopped"
 STOP_OUTCOMES = {
     STOPPED: "came to a full stop",
     "vef_not_reached": "never reaches the engine-failure or decision speed",
-    "timeout": "did not stop within the simulated time",
+    "timeout": "did not stop within the simulated time or the solver's budget",
     "at_v1": "integrated up to V1 only (until_v1)",
 }
 
@@ -699,6 +770,7 @@ class StopResult:
         ``spoilers``, ``reverse``, ``peak_speed``, ``stop``)
     frame : time history like :attr:`Trajectory.frame` (``None`` when not kept)
     n_rhs : right-hand-side evaluations
+    note : why the simulation stopped when a budget of the solver ran out (outcome ``timeout``), else ``""``
     """
 
     outcome: str
@@ -714,10 +786,16 @@ class StopResult:
     events: dict[str, EventRecord]
     frame: pd.DataFrame | None
     n_rhs: int
+    note: str = ""
 
     @property
     def stopped(self) -> bool:
         return self.outcome == STOPPED
+
+    @property
+    def message(self) -> str:
+        """What happened, in words: the budget that ran out, or the outcome's text."""
+        return self.note or STOP_OUTCOMES[self.outcome]
 
 
 class _StopRun(_Run):
@@ -729,6 +807,7 @@ class _StopRun(_Run):
         self.eom, self.env, self.settings, self.integrator = eom, env, settings, "ivp"
         self.stop, self.start, self.keep_frame, self.until_v1 = stop, start, keep_frame, until_v1
         self.samples, self.events, self.n_rhs = [], {}, 0
+        self.budget = _Budget(settings)
         self.gear = eom.airplane.gear
         self.vef_tas = None if stop.engine_failure_speed is None else env.tas(stop.engine_failure_speed)
         self.v1_tas = None if stop.decision_speed is None else env.tas(stop.decision_speed)
@@ -803,7 +882,7 @@ class _StopRun(_Run):
         return _replace(seg, engines_operating=seg.engines_operating - s.failed_engines,
                         delta_cd0=seg.delta_cd0 + s.failed_engines * s.windmilling_cd0)
 
-    def run(self) -> str:
+    def _run(self) -> str:
         eom = self.eom
         n = eom.airplane.engines.count
         seg = Segment(GROUND, engines_operating=float(n), friction=self.env.rolling_friction,
@@ -898,8 +977,11 @@ def simulate_accelerate_stop(airplane: Airplane, env: Environment, stop: StopPro
         if code == K.O_FAILED:
             raise RuntimeError("the take-off kernel failed on the rejected take-off: step size below round-off")
         rows = rows[:nrow] if 2 * nrow > rows.shape[0] else rows[:nrow].copy()
+        note = ""
+        if code in (K.O_STOP_EVALUATIONS, K.O_STOP_WALL):
+            note = settings.budget_message(code == K.O_STOP_WALL, int(n_rhs), float(rows[:, 0].max()))
         return _stop_result(K.STOP_OUTCOMES[code], _event_records(rows), _rows_frame(rows) if keep_frame else None,
-                            int(n_rhs), float(t_v1), stop, env)
+                            int(n_rhs), float(t_v1), stop, env, note)
     import pandas as pd
 
     eom = EquationsOfMotion(airplane, env, cast("ElevatorLaw", _NO_ELEVATOR))  # no elevator on a stop
@@ -908,11 +990,11 @@ def simulate_accelerate_stop(airplane: Airplane, env: Environment, stop: StopPro
     frame = None
     if keep_frame:
         frame = pd.DataFrame(sorted(run.samples, key=_sample_order))
-    return _stop_result(outcome, run.events, frame, run.n_rhs, run.t_v1, stop, env)
+    return _stop_result(outcome, run.events, frame, run.n_rhs, run.t_v1, stop, env, run.budget.message)
 
 
 def _stop_result(outcome: str, ev: dict[str, EventRecord], frame: pd.DataFrame | None, n_rhs: int, t_v1: float,
-                 stop: StopProcedure, env: Environment) -> StopResult:
+                 stop: StopProcedure, env: Environment, note: str = "") -> StopResult:
     """The distances and speeds of a rejected take-off from its events."""
 
     def u_at(name: str) -> float:
@@ -930,7 +1012,7 @@ def _stop_result(outcome: str, ev: dict[str, EventRecord], frame: pd.DataFrame |
         stop_distance=stop_d, allowance_distance=allowance,
         V_EF=u_at("engine_failure") + vw, V_1=v1g + vw, V_1_ground=v1g, V_max=v_max,
         t_V1=t_v1, t_stop=ev["stop"].t if "stop" in ev else math.nan,
-        events=ev, frame=frame, n_rhs=n_rhs,
+        events=ev, frame=frame, n_rhs=n_rhs, note=note,
     )
 
 

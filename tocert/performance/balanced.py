@@ -246,7 +246,7 @@ class FieldLengthSolver:
         prefix = self.prefix
         if not prefix.reached_vr:
             return self._result(NOT_POSSIBLE, None, (math.nan, math.nan),
-                                "the all-engines ground roll never reaches VR")
+                                prefix.note or "the all-engines ground roll never reaches VR")
         hi = self.vef_for_v1_at_vr()
         if math.isnan(hi):
             return self._result(NOT_POSSIBLE, None, (math.nan, math.nan),
@@ -308,7 +308,7 @@ class FieldLengthSolver:
         prefix = self.prefix
         if not prefix.reached_vr:
             return self._result(NOT_POSSIBLE, None, (math.nan, math.nan),
-                                "the all-engines ground roll never reaches VR")
+                                prefix.note or "the all-engines ground roll never reaches VR")
         vr = self.procedure.rotation_speed
         hi = self.vef_for_v1_at_vr()
         lo = self.vmcg if self.vmcg is not None else self.vef_floor * vr
