@@ -17,6 +17,11 @@ Modules
     [14CFR25] 25.107(e)(3)-(4) rotation variations and the tail clearance.
 ``far25``
     all of them in one namespace, with the catalogue of requirements.
+``plausibility``
+    physical bands of typical values: findings of kind ``plausibility`` (flags).
+``physics``
+    guards against impossible airplanes and take-offs (VR below VS1g or VMU, a gear geometry on
+    which the airplane sits on its tail, a completed take-off without finite distances).
 
 Steps ask these functions for findings; the numerical core (``dynamics/``, ``performance/``) gets
 the factors as parameters and imports nothing from here.

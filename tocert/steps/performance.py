@@ -20,7 +20,7 @@ from ..airplane.model import Environment
 from ..case.loader import CaseError
 from ..case.options import RunwayConditionsSettings
 from ..case.problem import Problem
-from ..certification import far25, plausibility
+from ..certification import far25, physics, plausibility
 from ..certification.evidence import TIME_HISTORIES, Evidence, figure_id
 from ..constants import KNOT
 from ..dynamics.pilot import ElevatorLaw
@@ -161,6 +161,8 @@ class Speeds(Step):
         vlof = ctx.record("takeoff_aeo", AllEnginesTakeoff).distances.V_LOF
         r.findings += far25.vlof_minimum(vlof, env.cas(mu_aeo.V_MU), geo, "AEO",
                                          evidence=Evidence("AEO time histories", figure_id(TIME_HISTORIES)))
+        r.findings += physics.rotation_speed_above_vmu(p.procedure.rotation_speed, env.cas(mu_aeo.V_MU),
+                                                       evidence=Evidence("speeds table"))
         det = p.rotation_speed_determination
         summary: dict = {"V_MU_geometry_limited": geo}
         if det is not None:  # VR determined from FAR 25.107(e)(1) (pilot.rotation_speed_schedule)
@@ -296,6 +298,9 @@ class TakeoffOEI(Step):
         r.add("gradient_35ft_OEI", gradient, "1", "climb gradient at 35 ft, one engine inoperative")
         r.findings += far25.takeoff_completed("OEI", traj.outcome, traj.message,
                                               Evidence("figure: time histories", figure_id(TIME_HISTORIES)))
+        r.findings += physics.finite_distances(d.ground_roll, d.rotation, d.transition, d.total,
+                                               completed=traj.completed, scenario="OEI",
+                                               evidence=Evidence("OEI time histories", figure_id(TIME_HISTORIES)))
         vsr = spd.V_SR
         ev = Evidence("OEI time histories", figure_id(TIME_HISTORIES))
         r.findings += far25.v2_minimum(d.V_35, vsr, p.vmca, evidence=ev)
@@ -330,7 +335,7 @@ class AccelerateStop(Step):
                          ("RTO_AEO", replace(stop, decision_speed=bf.V_1))):
             res = simulate_accelerate_stop(p.airplane, p.env, sp, p.settings)
             r.trajectories[name] = Trajectory(res.frame, res.events, "screen_height" if res.stopped else "timeout",
-                                              res.n_rhs)
+                                              res.n_rhs, note=res.note)
             tag = name.split("_")[1]
             r.add(f"ASD_{tag}_check", res.distance, "m", f"accelerate-stop distance ({tag}), full simulation")
             r.add(f"V_max_RTO_{tag}", p.env.cas(res.V_max), "m/s",
@@ -338,7 +343,8 @@ class AccelerateStop(Step):
             r.add(f"t_stop_{tag}", res.t_stop, "s", f"time from brake release to standstill ({tag})")
             r.add(f"allowance_{tag}", res.allowance_distance, "m",
                   "2-s allowance at V1 (FAR 25.109(a)) and extra delays")
-            r.findings += far25.rejected_takeoff_stopped(res.distance, res.stopped, scenario=tag,
+            r.findings += far25.rejected_takeoff_stopped(res.distance, res.stopped,
+                                                         scenario=tag if res.stopped else f"{tag}: {res.message}",
                                                          evidence=Evidence(f"data/{name}.csv"))
         return r
 

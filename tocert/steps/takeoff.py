@@ -6,7 +6,7 @@ import math
 from dataclasses import dataclass
 
 from ..airplane.model import stall_speed_tas
-from ..certification import plausibility
+from ..certification import physics, plausibility
 from ..certification.evidence import TIME_HISTORIES, Evidence, figure_id
 from ..certification.far25 import takeoff_completed
 from ..dynamics.pilot import RotationTechnique, elevator_usage
@@ -63,6 +63,15 @@ class TakeoffAEO(Step):
         r.findings += takeoff_completed("AEO", traj.outcome, traj.message,
                                         Evidence("figure: AEO time histories", figure_id(TIME_HISTORIES)))
         ev = Evidence("figure: AEO time histories", figure_id(TIME_HISTORIES))
+        r.findings += physics.finite_distances(d.ground_roll, d.rotation, d.transition, d.total,
+                                               completed=traj.completed, scenario="AEO", evidence=ev)
+        r.findings += physics.rotation_speed_above_stall(p.procedure.rotation_speed, vs,
+                                                         evidence=Evidence("quantities V_R, V_S1g_model"))
+        gear = p.airplane.gear
+        r.add("tip_back_angle", physics.tip_back_angle(gear.dc, gear.hc), "rad",
+              "static tip-back angle atan(d_c / h_c): pitch at which the CG is over the main gear")
+        r.findings += physics.tip_back(gear.dc, gear.hc, gear.tail_strike_pitch,
+                                       evidence=Evidence("inputs aircraft.gear"))
         rate = rotation_rate_mean(traj)
         r.add("rotation_rate_mean", rate, "rad/s", "mean pitch rate from VR to lift-off, all engines")
         r.findings += plausibility.rotation_rate(rate, "AEO", ev)
