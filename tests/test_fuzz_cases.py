@@ -8,6 +8,9 @@ calls). The contract: the case is valid, or a :class:`CaseError` (exit 2) with a
 message of at most 300 characters that names a key path (value mutations) or the YAML problem
 (document mutations), within a bounded time. Hypothesis runs derandomized (fixed examples) so
 the test is reproducible; the tally per class and outcome is printed with ``pytest -s``.
+
+A few examples of every class also go through both ``tocert validate`` and ``tocert run`` (the
+trimmed case, all-engines take-off only): validate refuses a case exactly when run does.
 """
 
 from __future__ import annotations
@@ -23,11 +26,13 @@ from typing import Any
 
 import pytest
 import yaml
+from click.testing import CliRunner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tocert.api import validate_case
 from tocert.case.loader import CaseError
+from tocert.cli import main
 
 from .conftest import CASES
 
@@ -39,6 +44,11 @@ TIME_LIMIT = 5.0
 MESSAGE_LIMIT = 300
 
 BASE = {name: yaml.safe_load((CASES / f"{name}.yaml").read_text()) for name in ("a320_200", "a320_200_avl")}
+#: the base cases running the all-engines take-off only (the validate-and-run test: a run is seconds)
+TRIMMED = {name: {**raw, "analyses": [{"step": "takeoff_aeo", "options": {}}]} for name, raw in BASE.items()}
+#: the mutation classes
+KINDS = ("huge_string", "tower", "non_finite", "negative_or_zero", "unknown_key", "wrong_type", "alias_bomb",
+         "deep_nesting", "traversal")
 TALLY: collections.Counter = collections.Counter()
 #: where mutated values were accepted (first two key-path parts), for the printed tally
 VALID_AT: collections.Counter = collections.Counter()
@@ -74,6 +84,8 @@ def _mappings(node: Any, path: tuple = ()) -> list[tuple]:
 
 LEAVES = _leaves(BASE["a320_200"])
 MAPPINGS = _mappings(BASE["a320_200"])
+TRIMMED_LEAVES = _leaves(TRIMMED["a320_200"])
+TRIMMED_MAPPINGS = _mappings(TRIMMED["a320_200"])
 
 
 def _get(node: Any, path: tuple) -> Any:
@@ -96,9 +108,13 @@ def _set(node: Any, path: tuple, value: Any) -> None:
     node[path[-1]] = value
 
 
+def _numeric(leaves: list[tuple], raw: dict) -> list[tuple]:
+    return [p for p in leaves if p[-1] not in ("unit", "source", "class") and _is_numeric(_get(raw, p))]
+
+
 #: numbers and quantities (also inside provenance mappings) of the base case
-NUMERIC_LEAVES = [p for p in LEAVES
-                  if p[-1] not in ("unit", "source", "class") and _is_numeric(_get(BASE["a320_200"], p))]
+NUMERIC_LEAVES = _numeric(LEAVES, BASE["a320_200"])
+TRIMMED_NUMERIC_LEAVES = _numeric(TRIMMED_LEAVES, TRIMMED["a320_200"])
 RAW = "__RAW_YAML__"  # placeholder replaced by raw YAML text after dumping
 
 huge_strings = st.one_of(
@@ -138,25 +154,28 @@ def _bomb(width: int, levels: int) -> str:
 
 
 @st.composite
-def mutations(draw: st.DrawFn) -> tuple[str, str, dict, list[tuple[str, str]], tuple]:
-    """(mutation class, base case name, mutated raw case, raw-text replacements, mutated key path)."""
-    kind = draw(st.sampled_from(["huge_string", "tower", "non_finite", "negative_or_zero", "unknown_key",
-                                 "wrong_type", "alias_bomb", "deep_nesting", "traversal"]))
+def mutations(draw: st.DrawFn, kinds: tuple[str, ...] = KINDS,
+              trimmed: bool = False) -> tuple[str, str, dict, list[tuple[str, str]], tuple]:
+    """(mutation class, base case name, mutated raw case, raw-text replacements, mutated key path);
+    of the :data:`TRIMMED` base cases with ``trimmed``."""
+    kind = draw(st.sampled_from(kinds))
     base = "a320_200_avl" if kind == "traversal" else "a320_200"
-    raw = copy.deepcopy(BASE[base])
+    raw = copy.deepcopy((TRIMMED if trimmed else BASE)[base])
+    leaves, mappings, numeric = ((TRIMMED_LEAVES, TRIMMED_MAPPINGS, TRIMMED_NUMERIC_LEAVES) if trimmed
+                                 else (LEAVES, MAPPINGS, NUMERIC_LEAVES))
     raw_text: list[tuple[str, str]] = []
     if kind == "traversal":
         _set(raw, ("aircraft", "aerodynamics", "geometry"), draw(traversal))
         return kind, base, raw, raw_text, ("aircraft", "aerodynamics", "geometry")
     if kind == "unknown_key":
-        where = draw(st.sampled_from(MAPPINGS))
+        where = draw(st.sampled_from(mappings))
         key = draw(st.one_of(st.text(min_size=1, max_size=20), st.sampled_from(["sauce", "x" * 5000, "__class__"])))
         target = _get(raw, where)
         if key in target:
             key = key + "_"
         target[key] = draw(st.sampled_from([1, "x", None, {"value": 1}]))
         return kind, base, raw, raw_text, (*where, key[:20])
-    path = draw(st.sampled_from(NUMERIC_LEAVES if kind == "negative_or_zero" else LEAVES))
+    path = draw(st.sampled_from(numeric if kind == "negative_or_zero" else leaves))
     old = _get(raw, path)
     if kind == "huge_string":
         value: Any = draw(huge_strings)
@@ -196,6 +215,9 @@ def folder(tmp_path_factory: pytest.TempPathFactory) -> Path:
     yield cases
     print("\nfuzz tally (class, outcome): " + ", ".join(f"{k[0]}/{k[1]}={n}" for k, n in sorted(TALLY.items())))
     print("accepted mutations at: " + ", ".join(f"{k}={n}" for k, n in VALID_AT.most_common()))
+    if RUN_TALLY:
+        print("validate/run (class, validate exit, run exit): "
+              + ", ".join(f"{k[0]}/{k[1]}/{k[2]}={n}" for k, n in sorted(RUN_TALLY.items())))
 
 
 def _dump(raw: dict, replacements: list[tuple[str, str]]) -> str:
@@ -238,7 +260,47 @@ def test_every_mutation_class_was_tried() -> None:
     if not TALLY:
         pytest.skip("the fuzz test did not run")
     classes = {k for k, _ in TALLY}
-    assert classes == {"huge_string", "tower", "non_finite", "negative_or_zero", "unknown_key", "wrong_type",
-                       "alias_bomb", "deep_nesting", "traversal"}
+    assert classes == set(KINDS)
     # traversal paths never validate: outside the folder, not a file, or missing
     assert TALLY[("traversal", "valid")] == 0
+
+
+#: examples per mutation class of :func:`test_validate_says_invalid_exactly_when_run_exits_2` (each
+#: valid one is a whole ``tocert run`` of the trimmed case, about 2 s)
+RUN_EXAMPLES = 3
+#: (class, validate exit code, run exit code) → examples, printed with ``pytest -s``
+RUN_TALLY: collections.Counter = collections.Counter()
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_validate_says_invalid_exactly_when_run_exits_2(folder: Path, kind: str) -> None:
+    """``tocert validate`` and ``tocert run`` agree on every mutation class (issue 15: 113 cases were
+    valid, then failed to run): validate exits 2 exactly when run does, with the same one-line
+    message, and a run that is not refused completes (exit 0: a failed requirement is a finding,
+    not an exit code) without writing anything on exit 2."""
+    path = folder / "run_me.yaml"
+    out = folder.parent / "out"
+
+    @settings(max_examples=RUN_EXAMPLES, derandomize=True, deadline=None, database=None,
+              suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
+                                     HealthCheck.large_base_example])
+    @given(mutation=mutations(kinds=(kind,), trimmed=True))
+    def check(mutation) -> None:
+        _kind, _base, raw, replacements, where = mutation
+        path.write_text(_dump(raw, replacements), encoding="utf-8")
+        shutil.rmtree(out, ignore_errors=True)
+        checked = CliRunner().invoke(main, ["validate", str(path)])
+        ran = CliRunner().invoke(main, ["run", str(path), "-o", str(out), "--format", "html"])
+        RUN_TALLY[(kind, checked.exit_code, ran.exit_code)] += 1
+        at = ".".join(map(str, where))[:80]
+        assert checked.exit_code in (0, 2), f"{at}: validate {checked.exit_code}: {checked.output}"
+        assert ran.exit_code in (0, 2), f"{at}: run {ran.exit_code}: {ran.output}"
+        assert (checked.exit_code == 2) == (ran.exit_code == 2), (
+            f"{at}: validate exit {checked.exit_code}, run exit {ran.exit_code}: {ran.output[-300:]}")
+        if ran.exit_code == 2:
+            assert ran.stderr == checked.stderr and len(ran.stderr.strip().splitlines()) == 1, ran.stderr
+            assert not out.exists()
+        else:
+            assert (out / path.stem / "summary.json").is_file()
+
+    check()
