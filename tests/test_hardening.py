@@ -7,6 +7,7 @@ reader, confined file references and report folders, and the locked, recovering 
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
@@ -27,7 +28,7 @@ from tocert.outdir import folder_name_problem, recover_stale
 from tocert.report.render import write_atomically
 from tocert.units import Q_, UnitParseError, parse_quantity, parse_temperature, quantity_from_text, to_si
 
-from .conftest import CASES, ROOT
+from .conftest import CASES, ROOT, reduced_case
 
 A320 = (CASES / "a320_200.yaml").read_text()
 #: the A320 case running the all-engines take-off only (the issue's base of every reproducer)
@@ -293,6 +294,42 @@ def test_outside_files_need_an_explicit_choice(avl_folder, tmp_path):
         load_case(case)
     assert load_case(case, allow_outside_files=True).resolve(str(outside / "a320_200.yaml")).is_file()
     assert load_case(_with_geometry(avl_folder, "geometry/a320_200.yaml")).model.aircraft.aerodynamics.geometry
+
+
+def test_allow_outside_files_flag_of_the_commands(avl_folder, tmp_path):
+    """``--allow-outside-files`` is the command line's switch of ``load_case(allow_outside_files=True)``:
+    without it an outside geometry is refused (exit 2, nothing written) by every command that loads
+    the case; with it the case validates."""
+    outside = tmp_path / "elsewhere"
+    shutil.copytree(CASES / "geometry", outside)
+    case = _with_geometry(avl_folder, str(outside / "a320_200.yaml"))
+    out = tmp_path / "out"
+    for cmd in (["validate", str(case)], ["run", str(case), "-o", str(out), "--format", "html"],
+                ["aero", str(case), "-o", str(out)], ["sweep", str(case), "-o", str(out)],
+                ["compare", str(case), str(case), "-o", str(out), "--format", "html"]):
+        _one_line_exit_2(_invoke(cmd), "aircraft.aerodynamics.geometry", "outside the folder")
+    assert not out.exists()
+    res = _invoke(["validate", "--allow-outside-files", str(case)])
+    assert res.exit_code == 0 and res.output.strip() == f"{case}: valid", res.output
+    # sweep loads the case with the flag too: it is refused for what it lacks, not for the geometry
+    _one_line_exit_2(_invoke(["sweep", "--allow-outside-files", str(case), "-o", str(out)]), "no study analysis")
+
+
+def test_allow_outside_files_flag_for_comparison_members(tmp_path):
+    """Comparison members outside the comparison file's folder: refused without the flag, compared with it."""
+    members = tmp_path / "members"
+    a, b = reduced_case(members, stem="a"), reduced_case(members, stem="b")
+    (tmp_path / "cmp").mkdir()
+    comp = _case(tmp_path / "cmp", f"comparison:\n  cases: [{a}, ../members/{b.name}]\n", "cmp.yaml")
+    out = tmp_path / "out"
+    for cmd in (["validate", str(comp)], ["compare", str(comp), "-o", str(out), "--format", "html"]):
+        _one_line_exit_2(_invoke(cmd), "comparison.cases[0].file", "outside the folder")
+    assert not out.exists()
+    res = _invoke(["validate", "--allow-outside-files", str(comp)])
+    assert res.exit_code == 0 and "valid comparison of 2 cases" in res.output, res.output
+    res = _invoke(["compare", "--allow-outside-files", str(comp), "-o", str(out), "--format", "html"])
+    assert res.exit_code == 0, res.output
+    assert json.loads((out / "cmp" / "summary.json").read_text())["cases"]
 
 
 def test_comparison_members_are_confined(tmp_path):

@@ -56,13 +56,17 @@ class CompareOutcome:
     all_passed: bool
 
 
-def validate_case(path: str | Path) -> Case:
-    """Load and validate a case without simulating (also checks the analysis names)."""
+def validate_case(path: str | Path, *, allow_outside_files: bool = False) -> Case:
+    """Load and validate a case without simulating (also checks the analysis names).
+
+    ``allow_outside_files`` accepts file references (the AVL geometry) outside the case file's
+    folder tree (``--allow-outside-files``: the user's choice, never the case file's).
+    """
     from .case.build import build_environment, build_step_options
     from .case.loader import load_case
     from .studies.run import check_analyses
 
-    case = load_case(path)
+    case = load_case(path, allow_outside_files=allow_outside_files)
     check_analyses(case)
 
     build_environment(case)  # runway condition names
@@ -111,7 +115,8 @@ def _run_analyses(case: Case, stages: Stages, prefix: str = "", use_cache: bool 
 
 
 def run_case(path: str | Path, output: str | Path = "reports", formats: tuple[str, ...] = FORMATS,
-             progress: ProgressSink | None = None, *, use_cache: bool = True) -> RunOutcome:
+             progress: ProgressSink | None = None, *, use_cache: bool = True,
+             allow_outside_files: bool = False) -> RunOutcome:
     """Run the analyses of a case and write ``output/<case stem>/`` atomically.
 
     Writes ``index.html`` (and ``report.pdf`` with ``"pdf"`` in ``formats``), ``summary.json`` and
@@ -128,12 +133,13 @@ def run_case(path: str | Path, output: str | Path = "reports", formats: tuple[st
     use_cache : read the case's analyses from the result cache (:mod:`tocert.cache`) when it holds
         them, and store them there after a run; the report's bytes are the same either way.
         ``TOCERT_NO_CACHE=1`` in the environment turns it off too.
+    allow_outside_files : as for :func:`validate_case`
     """
     from .report import case_report
     from .report.render import write_atomically
 
     _check_formats(formats)
-    case = validate_case(path)
+    case = validate_case(path, allow_outside_files=allow_outside_files)
     stages = Stages(progress, total=len(planned_steps(case)) + 1 + len(formats), label=case.path.name)
     ctx = _run_analyses(case, stages, use_cache=use_cache)
     stages.start("figures")
@@ -146,7 +152,8 @@ def run_case(path: str | Path, output: str | Path = "reports", formats: tuple[st
 
 def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path = "reports",
                   formats: tuple[str, ...] = FORMATS, title: str | None = None, name: str | None = None,
-                  progress: ProgressSink | None = None, *, use_cache: bool = True) -> CompareOutcome:
+                  progress: ProgressSink | None = None, *, use_cache: bool = True,
+                  allow_outside_files: bool = False) -> CompareOutcome:
     """Run several cases and write a side-by-side comparison to ``output/<name>/`` atomically.
 
     Parameters
@@ -159,6 +166,8 @@ def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path =
         prefixed by the case label
     use_cache : as for :func:`run_case`: a case run (or compared) before is read from the result
         cache instead of being simulated again
+    allow_outside_files : accept member cases outside the comparison file's folder tree, and file
+        references of the cases outside theirs (as for :func:`validate_case`)
     """
     from .case.comparison import ComparisonSpec, is_comparison_file, load_comparison, spec_from_cases
     from .case.loader import check_folder_name
@@ -167,9 +176,9 @@ def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path =
 
     _check_formats(formats)
     if isinstance(cases, (str, Path)):
-        spec = load_comparison(cases)
+        spec = load_comparison(cases, allow_outside_files=allow_outside_files)
     elif len(cases) == 1 and is_comparison_file(cases[0]):
-        spec = load_comparison(cases[0])
+        spec = load_comparison(cases[0], allow_outside_files=allow_outside_files)
     else:
         spec = spec_from_cases(cases, title, name)
     if title or name:
@@ -178,7 +187,8 @@ def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path =
     from_file = spec.file is not None and not name
     check_folder_name(spec.name, file=str(spec.file) if from_file else "tocert compare",
                       key="comparison.name" if from_file else "--name")  # the folder stays inside `output`
-    loaded = [validate_case(p) for p in spec.cases]  # all inputs checked before anything runs
+    # all inputs checked before anything runs
+    loaded = [validate_case(p, allow_outside_files=allow_outside_files) for p in spec.cases]
     stages = Stages(progress, total=sum(len(planned_steps(c)) for c in loaded) + 1 + len(formats),
                     label=spec.name)
     compared = [cmp.compared_case(_run_analyses(case, stages, prefix=f"{label or case.stem}: ",
@@ -192,15 +202,17 @@ def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path =
     return CompareOutcome(directory, report.summary, report.all_passed)
 
 
-def build_aero_outputs(path: str | Path, output: str | Path = "reports") -> list[Path]:
-    """Build the AVL maps of a case (``aerodynamics.model: avl``) and write ``output/<stem>/aero/``."""
+def build_aero_outputs(path: str | Path, output: str | Path = "reports", *,
+                       allow_outside_files: bool = False) -> list[Path]:
+    """Build the AVL maps of a case (``aerodynamics.model: avl``) and write ``output/<stem>/aero/``
+    (``allow_outside_files`` as for :func:`validate_case`)."""
     from .airplane.aeromaps import AeroMaps
     from .case.build import build_aero
     from .case.loader import CaseError
     from .case.schema import AVLAerodynamics
     from .report.aero_maps import write_aero_outputs
 
-    case = validate_case(path)
+    case = validate_case(path, allow_outside_files=allow_outside_files)
     if not isinstance(case.model.aircraft.aerodynamics, AVLAerodynamics):
         raise CaseError(str(case.path), "aircraft.aerodynamics.model",
                         f"{case.model.aircraft.aerodynamics.model!r}: 'tocert aero' needs model: avl")

@@ -74,6 +74,11 @@ format_option = click.option("--format", "formats", default="html,pdf", show_def
                              help="Comma-separated report formats: html, pdf.")
 
 
+outside_files_option = click.option(
+    "--allow-outside-files", is_flag=True,
+    help="Accept files a case refers to (AVL geometry, comparison members) outside its folder tree.")
+
+
 no_cache_option = click.option(
     "--no-cache", is_flag=True,
     help="Neither read nor write the result and point caches (.tocert-cache/results/, points/): simulate everything.")
@@ -124,9 +129,10 @@ def main() -> None:
               help="Local processes computing the points of study analyses (sweep, monte_carlo, ...).")
 @click.option("--scheduler", default=None, metavar="ADDRESS", help="Dask scheduler for the study points.")
 @no_cache_option
+@outside_files_option
 @debug_option
 def run(cases: tuple[Path, ...], output: Path, formats: str, strict: bool, workers: int, scheduler: str | None,
-        no_cache: bool, debug: bool) -> None:
+        no_cache: bool, allow_outside_files: bool, debug: bool) -> None:
     """Run the analyses of each CASE and write its report to OUTPUT/<case stem>/.
 
     A case run before (same file, geometry and tocert) is read from the result cache.
@@ -137,12 +143,13 @@ def run(cases: tuple[Path, ...], output: Path, formats: str, strict: bool, worke
     fmts = _parse_formats(formats)
     # validate every case before running any, so bad input writes nothing
     for c in cases:
-        _guard(lambda c=c: validate_case(c), debug)
+        _guard(lambda c=c: validate_case(c, allow_outside_files=allow_outside_files), debug)
     any_failed = False
     settings = ExecutionSettings(workers=workers, scheduler=scheduler, use_cache=not no_cache)
     for c in cases:
         with ProgressDisplay() as show, execution(settings):
-            outcome = _guard(lambda c=c: run_case(c, output, fmts, progress=show, use_cache=not no_cache), debug)
+            outcome = _guard(lambda c=c: run_case(c, output, fmts, progress=show, use_cache=not no_cache,
+                                                  allow_outside_files=allow_outside_files), debug)
         verdict = "all requirements met" if outcome.all_passed else "REQUIREMENTS NOT MET"
         any_failed |= not outcome.all_passed
         click.echo(f"{c}: {verdict}; report in {outcome.directory}")
@@ -211,9 +218,10 @@ def _parse_formats(formats: str) -> tuple[str, ...]:
 @click.option("--title", default=None, help="Title of the comparison (default: from the comparison file or the stems).")
 @click.option("--name", default=None, help="Sub-folder name (default: the comparison file's stem or compare_A_vs_B).")
 @no_cache_option
+@outside_files_option
 @debug_option
 def compare(cases: tuple[Path, ...], output: Path, formats: str, title: str | None, name: str | None,
-            no_cache: bool, debug: bool) -> None:
+            no_cache: bool, allow_outside_files: bool, debug: bool) -> None:
     """Compare CASES side by side (the first is the reference), or run one comparison file.
 
     Writes OUTPUT/<name>/ with index.html, report.pdf and summary.json: tables of distances per
@@ -236,27 +244,30 @@ def compare(cases: tuple[Path, ...], output: Path, formats: str, title: str | No
     points = execution(ExecutionSettings(use_cache=False)) if no_cache else contextlib.nullcontext()
     with ProgressDisplay() as show, points:
         outcome = _guard(lambda: compare_cases(arg, output, fmts, title=title, name=name, progress=show,
-                                               use_cache=not no_cache), debug)
+                                               use_cache=not no_cache, allow_outside_files=allow_outside_files),
+                         debug)
     click.echo(f"comparison written to {outcome.directory}")
     sys.exit(EXIT_OK)
 
 
 @main.command()
 @click.argument("cases", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
+@outside_files_option
 @debug_option
-def validate(cases: tuple[Path, ...], debug: bool) -> None:
+def validate(cases: tuple[Path, ...], allow_outside_files: bool, debug: bool) -> None:
     """Check each CASE against the schema without simulating."""
     from .api import validate_case
     from .case.comparison import is_comparison_file, load_comparison
 
+    outside = allow_outside_files
     for c in cases:
         if is_comparison_file(c):
-            spec = _guard(lambda c=c: load_comparison(c), debug)
+            spec = _guard(lambda c=c: load_comparison(c, allow_outside_files=outside), debug)
             for f in spec.cases:
-                _guard(lambda f=f: validate_case(f), debug)
+                _guard(lambda f=f: validate_case(f, allow_outside_files=outside), debug)
             click.echo(f"{c}: valid comparison of {len(spec.cases)} cases")
             continue
-        _guard(lambda c=c: validate_case(c), debug)
+        _guard(lambda c=c: validate_case(c, allow_outside_files=outside), debug)
         click.echo(f"{c}: valid")
 
 
@@ -273,12 +284,13 @@ def schema() -> None:
 @main.command()
 @click.argument("case", type=click.Path(dir_okay=False, path_type=Path))
 @output_option("Folder receiving <case stem>/aero/.")
+@outside_files_option
 @debug_option
-def aero(case: Path, output: Path, debug: bool) -> None:
+def aero(case: Path, output: Path, allow_outside_files: bool, debug: bool) -> None:
     """Build the AVL ground-effect maps of CASE and write OUTPUT/<stem>/aero/ (maps.csv, contour plots)."""
     from .api import build_aero_outputs
 
-    written = _guard(lambda: build_aero_outputs(case, output), debug)
+    written = _guard(lambda: build_aero_outputs(case, output, allow_outside_files=allow_outside_files), debug)
     for p in written:
         click.echo(str(p))
 
@@ -291,15 +303,18 @@ def aero(case: Path, output: Path, debug: bool) -> None:
               help="Dask scheduler address (tcp://host:8786); overrides --workers.")
 @output_option("Folder receiving <case stem>/studies/.")
 @click.option("--no-cache", is_flag=True, help="Neither read nor write the point cache (.tocert-cache/points/).")
+@outside_files_option
 @debug_option
-def sweep(case: Path, workers: int, scheduler: str | None, output: Path, no_cache: bool, debug: bool) -> None:
+def sweep(case: Path, workers: int, scheduler: str | None, output: Path, no_cache: bool, allow_outside_files: bool,
+          debug: bool) -> None:
     """Run only the study analyses of CASE (sweep, field_length_weight, monte_carlo); write tables and figures."""
     from .studies.api import run_studies
     from .studies.execution import ExecutionSettings
 
     with ProgressDisplay(transient=False) as bar:
         settings = ExecutionSettings(workers=workers, scheduler=scheduler, use_cache=not no_cache, progress=bar)
-        outcome = _guard(lambda: run_studies(case, output, settings), debug)
+        outcome = _guard(lambda: run_studies(case, output, settings, allow_outside_files=allow_outside_files),
+                         debug)
     for name, n in outcome.tables.items():
         click.echo(f"{name}: {n} points")
     click.echo(f"{case}: studies in {outcome.directory}")

@@ -45,8 +45,12 @@ def is_comparison_file(path: str | Path) -> bool:
     return isinstance(data, dict) and set(data) == {"comparison"}
 
 
-def load_comparison(path: str | Path) -> ComparisonSpec:
-    """Read a comparison file; errors name the file and the key path (:class:`CaseError`)."""
+def load_comparison(path: str | Path, *, allow_outside_files: bool = False) -> ComparisonSpec:
+    """Read a comparison file; errors name the file and the key path (:class:`CaseError`).
+
+    ``allow_outside_files`` accepts member case files outside the comparison file's folder tree
+    (the user's choice: ``--allow-outside-files``).
+    """
     path = Path(path)
     name = str(path)
     data, raw = read_yaml(path)
@@ -70,7 +74,8 @@ def load_comparison(path: str | Path) -> ComparisonSpec:
             entry = {"file": entry}
         if not isinstance(entry, dict) or "file" not in entry or set(entry) - {"file", "label"}:
             raise CaseError(name, f"comparison.cases[{i}]", "expected a file name or {file: ..., label: ...}")
-        f = resolve_reference(path, str(entry["file"]), file=name, key=f"comparison.cases[{i}].file")
+        f = resolve_reference(path, str(entry["file"]), file=name, key=f"comparison.cases[{i}].file",
+                              allow_outside=allow_outside_files)
         files.append(f)
         labels.append(str(entry["label"]) if entry.get("label") else None)
     title = str(comp.get("title") or " vs ".join(f.stem for f in files))

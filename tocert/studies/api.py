@@ -46,8 +46,11 @@ def write_table(frame, directory: Path, name: str) -> list[Path]:
 
 
 def run_studies(path: str | Path, output: str | Path = "reports",
-                settings: ExecutionSettings | None = None) -> StudiesOutcome:
+                settings: ExecutionSettings | None = None, *, allow_outside_files: bool = False) -> StudiesOutcome:
     """Run the study analyses of a case (nothing else) and write ``OUTPUT/<stem>/studies/``.
+
+    ``allow_outside_files`` accepts file references outside the case file's folder tree
+    (``--allow-outside-files``, :func:`tocert.case.loader.load_case`).
 
     Raises
     ------
@@ -58,7 +61,7 @@ def run_studies(path: str | Path, output: str | Path = "reports",
     from ..report.render import json_safe as _json_safe
     from ..report.render import write_atomically
 
-    case = load_case(path)
+    case = load_case(path, allow_outside_files=allow_outside_files)
     check_analyses(case)
     indices = study_entries(case)
     if not indices:

@@ -218,7 +218,7 @@ def make_point(base: Case, raw: dict, *, kind: str, steps: list[str], outputs: l
     """
     raw = dict(raw)
     raw["analyses"] = list(steps)
-    case = case_from_dict(raw, name=str(base.path), path=base.path)
+    case = case_from_dict(raw, name=str(base.path), path=base.path, allow_outside_files=base.allow_outside_files)
     extra = dict(extra or {})
     key = content_key(case, kind, tuple(steps), tuple(outputs), extra)
     return Point(kind, raw, str(base.path), tuple(steps), tuple(outputs), extra, key), case
