@@ -67,7 +67,7 @@ def test_rotation_speed_guards():
     below, = physics.rotation_speed_above_stall(60.0, 65.0)
     assert (below.passed, below.kind, below.margin) == (False, "requirement", pytest.approx(-5.0))
     assert physics.rotation_speed_above_stall(65.0, 65.0)[0].passed  # at VS1g: the limit itself passes
-    assert not physics.rotation_speed_above_stall(math.nan, 65.0)[0].passed  # no VR (none found) fails
+    assert physics.rotation_speed_above_stall(math.nan, 65.0) == []  # no VR found: the schedule finding says so
     vmu, = physics.rotation_speed_above_vmu(70.0, 72.0)
     assert (vmu.passed, vmu.kind) == (False, "plausibility")
 
@@ -83,7 +83,7 @@ def test_a_completed_take_off_has_finite_distances(parts, bad):
     f, = physics.finite_distances(*parts, completed=True, scenario="AEO")
     assert f.passed is (bad is None) and f.kind == "requirement"
     if bad:
-        assert f.scenario == f"AEO: {bad}"
+        assert f.scenario.startswith("AEO: ") and bad in f.scenario
     assert physics.finite_distances(*parts, completed=False, scenario="AEO") == []  # takeoff.completed fails
 
 

@@ -81,8 +81,11 @@ def rotation_speed_above_stall(vr: float, vs1g: float, *, scenario: str = "AEO/O
 
     Returns
     -------
-    One finding, margin VR − VS1g [m/s].
+    One finding, margin VR − VS1g [m/s]; none when VR is ``nan`` (no VR was determined: the
+    25.107(e)(1) schedule finding and the take-off's completion say so).
     """
+    if math.isnan(vr):
+        return []
     return [VR_STALL.check(vr, vs1g, "m/s", scenario=scenario, evidence=evidence)]
 
 
