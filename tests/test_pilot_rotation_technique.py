@@ -94,6 +94,37 @@ def test_tail_strike_attitude_rises_with_the_strut_extension():
     assert K.strut_extension(0.5 * p.airplane.weight * share, P) == pytest.approx(0.5 * gear.strut_extension)
 
 
+@pytest.mark.parametrize("name", ["a320_200", "prandtlplane_ms1"])
+@pytest.mark.parametrize("phase", ["rotation", "air"])
+def test_static_trim_zeroes_the_pitch_acceleration_of_the_equations(name, phase):
+    """The closed-form static trim of the pilot (kernel.rotation_trim) is the elevator at which the
+    full equations of motion (forces of eqs 2.17-2.18, 2.28-2.29 and the main-gear coupling of eqs
+    2.9/2.25) give no pitch acceleration at zero pitch rate; the strut rise of the limit is that of
+    the main-gear load there (eq 2.25)."""
+    from tocert.dynamics import kernel as K
+    from tocert.dynamics.equations import EquationsOfMotion, Segment
+
+    p = problem(name)
+    eom = EquationsOfMotion(p.airplane, p.env, p.pilot)
+    h0 = p.airplane.gear.cg_offsets(math.radians(6.0))[0]
+    y = np.array([1500.0, h0 + (0.0 if phase == "rotation" else 5.0), 78.0, 1.5, math.radians(6.0), 0.0])
+    seg = Segment(phase, t_vr=30.0, engines_operating=float(p.airplane.engines.count), friction=0.02)
+    s, P = eom.segment_array(seg), eom._P
+    trim, offset = K.rotation_trim(y, s, P)
+    out = np.empty(6)
+    K.rhs_with(40.0, y, s, P, trim, False, 0.0, out)
+    assert abs(out[5]) < 1e-6  # dω/dt at the trim elevator
+    shifted = np.empty(6)
+    K.rhs_with(40.0, y, s, P, trim + 0.01, False, 0.0, shifted)
+    assert shifted[5] > 1e-3  # and it is a root, not a flat function
+    if phase == "rotation":
+        _Fx, Fz, M, *_ = K.forces(40.0, y, s, P, trim, False, 0.0)
+        rn = K.rotation_reaction(y, Fz, M, 0.02, P)[1]
+        assert offset == pytest.approx(K.tail_strike_offset(K.strut_extension(rn, P), P), abs=1e-6)  # drag: 2nd order
+    else:
+        assert offset == pytest.approx(K.tail_strike_offset(p.airplane.gear.strut_extension, P))
+
+
 @pytest.mark.parametrize("method", ["DOP853", "solve_ivp"])
 def test_early_rotation_protection_follows_the_strut(method):
     """Rotated 20 kt early with a 0.5 deg margin, the pilot's attitude on the main gear passes the

@@ -141,9 +141,6 @@ LAW_NONE, LAW_RAMP, LAW_TWO_STAGE, LAW_TRIG, LAW_POLY, LAW_TABLE, LAW_ROTATION =
 NLR = NL + 19
 #: largest attitude correction of the rotation technique's speed loop [rad] (pilot.SPEED_CORRECTION)
 SPEED_CORRECTION = 5.0 * math.pi / 180.0
-#: elevator step [rad] between the two force evaluations of the static trim (forces are linear in δe
-#: but for the drag's CL² term, whose share of the pitch acceleration is negligible)
-TRIM_PROBE = 0.1
 
 # segment S
 S_PHASE, S_TVR, S_ENG, S_IDLE, S_IDLE_FRAC, S_MU, S_DCD0, S_DCL, S_ELEV, S_MU_NOSE = range(10)
@@ -687,32 +684,41 @@ def rotation_trim(y, seg, P):
     rise of the tail-strike attitude with the strut extension.
 
     δe_trim gives zero pitch acceleration at the current attitude, incidence and speed with the
-    pitch rate set to zero (the elevator a pilot holds for this attitude: the pursuit/precognitive
-    part of the pilot model of [McRuer1974]; the aerodynamic damping stays in the loop). On the main
-    gear the pitch acceleration is that of eqs 2.9/2.25 [Bianchi-MSc] (:func:`rotation_reaction`), in
-    the air M / I_y; both are linear in δe (eq 2.18), so two force evaluations give the root. Δθ_lim
-    is :func:`tail_strike_offset` of the strut extension under the main-gear load at that trim
-    (:func:`strut_extension`; fully extended in the air).
+    pitch rate set to zero (the elevator a pilot holds for this attitude: the pursuit part of the
+    pilot model of [McRuer1974]; the aerodynamic damping stays in the loop). With the forces of
+    :func:`_forces` at δe = 0 and Ω = 0 (M_0, F_z0) and their elevator derivatives
+    M_δ = q S c̄ C_Mδe, F_zδ = q S C_Lδe (cos γ − 2 k C_L sin γ) (eqs 2.6, 2.17-2.18, 2.29
+    [Bianchi-MSc]), the pitch acceleration on the main gear (eq 2.9 with 2.25 at Ω = 0) vanishes for
+
+    .. math:: \\delta_{trim} = -\\frac{M_0 + (d + \\mu h) F_{z0}}{M_\\delta + (d + \\mu h) F_{z\\delta}}
+
+    and in the air for δ_trim = −M_0 / M_δ (linear in δe but for the drag's C_L² term, taken to first
+    order). Δθ_lim is :func:`tail_strike_offset` of the strut extension (:func:`strut_extension`)
+    under the main-gear load there, R_N = −F_z(δ_trim) (eq 2.25 at zero pitch rate and acceleration);
+    fully extended in the air.
     """
-    ys = np.empty(6)
-    for i in range(6):
-        ys[i] = y[i]
-    ys[5] = 0.0
-    _x0, fz0, m0, _l0, _d0, _t0, _c0, _k0, _a0, _g0, _v0, _e0 = forces(0.0, ys, seg, P, 0.0, False, 0.0)
-    _x1, fz1, m1, _l1, _d1, _t1, _c1, _k1, _a1, _g1, _v1, _e1 = forces(0.0, ys, seg, P, TRIM_PROBE, False, 0.0)
-    on_gear = seg[S_PHASE] == ROTATION
-    if on_gear:
-        a0, rn0 = rotation_reaction(ys, fz0, m0, seg[S_MU], P)
-        a1, rn1 = rotation_reaction(ys, fz1, m1, seg[S_MU], P)
-    else:
-        a0, rn0, a1, rn1 = m0 / P[P_IY], 0.0, m1 / P[P_IY], 0.0
-    slope = (a1 - a0) / TRIM_PROBE
-    de = -a0 / slope if slope > 0.0 else 0.0
-    if on_gear:
-        off = tail_strike_offset(strut_extension(rn0 + (rn1 - rn0) * de / TRIM_PROBE, P), P)
-    else:
-        off = tail_strike_offset(P[P_STRUT], P)
-    return de, off
+    z, u, w, theta = y[1], y[2], y[3], y[4]
+    ua = u + P[P_VW]
+    v_air = math.sqrt(ua * ua + w * w)
+    gamma = math.atan2(w, ua) if v_air > 1e-9 else 0.0
+    cl0, cm0, cl_de, cm_de, _cl_q, _cm_q, k = aero_coefficients(z, theta - gamma, P)
+    CL = cl0 + seg[S_DCL]
+    qS = 0.5 * P[P_RHO] * v_air * v_air * P[P_S]
+    L, D = qS * CL, qS * (P[P_CD0] + seg[S_DCD0] + k * CL * CL)
+    T = thrust(v_air, seg, P)
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    m0 = qS * P[P_C] * cm0 + T * P[P_ZT]
+    fz0 = T * math.sin(theta) + L * cg - D * sg - P[P_W] * P[P_COSPHI]
+    m_d = qS * P[P_C] * cm_de
+    fz_d = qS * cl_de * (cg - 2.0 * k * CL * sg)
+    if seg[S_PHASE] == ROTATION:
+        h, d = cg_offsets(theta, P)
+        arm = d + seg[S_MU] * h
+        den = m_d + arm * fz_d
+        de = -(m0 + arm * fz0) / den if den > 0.0 else 0.0
+        return de, tail_strike_offset(strut_extension(-(fz0 + fz_d * de), P), P)
+    de = -m0 / m_d if m_d > 0.0 else 0.0
+    return de, tail_strike_offset(P[P_STRUT], P)
 
 
 @_inline
