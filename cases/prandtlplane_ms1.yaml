@@ -134,4 +134,16 @@ analyses:
           label: take-off mass
           values: {from: "105 t", to: "125 t", num: 5}
       outputs: [TOD_AEO, TODR, BFL, V_1, V_R, V_LOF, V_1_over_V_S, V_R_over_V_S]
+  - step: sweep
+    options:
+      name: rotation_authority
+      title: "Rotation authority: the estimated thrust line against the elevator travel (both estimates; the case flags elevator saturation)"
+      parameters:
+        - path: aircraft.engines.thrust_line_below_cg
+          label: thrust line below the CG (negative above)
+          values: ["-4.5 m", "-4 m", "-3 m", "-2 m", "-1 m", "0 m"]
+        - path: pilot.elevator.max_deflection
+          label: elevator travel nose-up
+          values: ["20 deg", "25 deg", "30 deg"]
+      outputs: [TODR, TOD_AEO, TOD_OEI, V_LOF, V_LOF_OEI, rotation_rate_mean, rotation_rate_mean_OEI]
   - pilot_robustness

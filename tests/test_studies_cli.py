@@ -56,3 +56,18 @@ def test_bad_key_path_exits_2_with_one_line(tmp_path):
 def test_case_without_studies_exits_2(tmp_path):
     res = CliRunner().invoke(main, ["sweep", _case(tmp_path, ["takeoff_aeo"]), "-o", str(tmp_path / "out")])
     assert res.exit_code == 2 and "no study analysis" in res.output
+
+
+def test_run_runs_every_listed_study(tmp_path, monkeypatch):
+    """Two sweeps in one case (other options): ``tocert run`` runs both (it once kept the first only)."""
+    monkeypatch.chdir(tmp_path)
+    temp = {"step": "sweep", "options": {"name": "elevation", "outputs": ["TOD_AEO"],
+                                         "parameters": [{"path": "runway.elevation", "values": ["0 ft", "4000 ft"]}]}}
+    case = _case(tmp_path, ["takeoff_aeo", SWEEP, temp])
+    res = CliRunner().invoke(main, ["run", case, "--no-cache", "--format", "html", "-o", str(tmp_path / "out")],
+                             catch_exceptions=False)
+    assert res.exit_code in (0, 3), res.output
+    data = tmp_path / "out" / "study" / "data"
+    weight, elevation = pd.read_csv(data / "sweep_weight.csv"), pd.read_csv(data / "sweep_elevation.csv")
+    assert len(weight) == 3 and len(elevation) == 2
+    assert elevation["TOD_AEO [m]"].is_monotonic_increasing  # thinner air, longer take-off

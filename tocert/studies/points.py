@@ -53,12 +53,14 @@ from .execution import current_session
 #: quantity name → the registered step that computes it. Performance steps (BFL, V_1, TODR, ASD)
 #: are looked up in the registry when they exist (see :func:`output_step`).
 TAKEOFF_OUTPUTS = ("TOD_AEO", "TOR_AEO", "TOD_AEO_factored", "V_R", "V_LOF", "V_35", "S_ground_roll",
-                   "S_rotation", "S_transition", "t_35", "theta_LOF", "theta_max", "V_S1g_model")
+                   "S_rotation", "S_transition", "t_35", "theta_LOF", "theta_max", "V_S1g_model",
+                   "rotation_rate_mean")
 #: quantities of the performance steps (tocert/steps/performance.py): name → step names to try
 OTHER_OUTPUT_STEPS: dict[str, tuple[str, ...]] = {
     **{name: ("balanced_field",) for name in ("BFL", "V_1", "V_EF", "ASD", "ASD_OEI", "ASD_AEO", "TOD_OEI",
                                               "TOR_OEI", "TODR", "TOR", "n_simulations_BFL")},
-    **{name: ("takeoff_engine_out",) for name in ("V_2", "V_LOF_OEI", "TOD_OEI_35ft", "theta_max_OEI")},
+    **{name: ("takeoff_engine_out",) for name in ("V_2", "V_LOF_OEI", "TOD_OEI_35ft", "theta_max_OEI",
+                                                  "rotation_rate_mean_OEI", "gradient_35ft_OEI")},
     **{name: ("speeds",) for name in ("V_S1g", "V_S1g_IGE", "V_SR", "V_MU", "V_MU_OEI", "V_MCG", "V_MCA")},
 }
 #: ratios computed from collected quantities: name → (numerator, denominator)
@@ -76,7 +78,8 @@ OUTPUT_UNITS = {"TOD_AEO": "m", "TOR_AEO": "m", "TOD_AEO_factored": "m", "V_R": 
                 "TODR": "m", "ASD": "m", "TOD_OEI": "m", "TOR_OEI": "m", "V_2": "m/s", "V_EF": "m/s",
                 "ASD_OEI": "m", "ASD_AEO": "m", "TOR": "m", "n_simulations_BFL": "-", "V_LOF_OEI": "m/s",
                 "TOD_OEI_35ft": "m", "theta_max_OEI": "rad", "V_S1g": "m/s", "V_S1g_IGE": "m/s", "V_SR": "m/s",
-                "V_MU": "m/s", "V_MU_OEI": "m/s", "V_MCG": "m/s", "V_MCA": "m/s"}
+                "V_MU": "m/s", "V_MU_OEI": "m/s", "V_MCG": "m/s", "V_MCA": "m/s", "rotation_rate_mean": "rad/s",
+                "rotation_rate_mean_OEI": "rad/s", "gradient_35ft_OEI": "1"}
 
 
 def _registry() -> Mapping[str, type]:

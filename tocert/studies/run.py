@@ -4,8 +4,10 @@ The run layer that :mod:`tocert.api` uses. The pipeline (:mod:`tocert.pipeline`)
 steps only; the study analyses (:data:`tocert.studies.analyses.STUDIES`) sit above it and run the
 pipeline on modified cases. Here both registries are consulted: analysis names are checked against
 both (with "did you mean" over all names), and each entry of ``analyses:`` runs with the registry
-that has it. As in the pipeline, an analysis listed twice runs once, with the options of its first
-entry; its result is stored in the context under its name, so the report reads every result alike.
+that has it. As in the pipeline, a step listed twice runs once, with the options of its first
+entry; a study listed several times (a weight sweep and an altitude sweep) runs each time, with its
+own options. Results are stored in the context under the analysis name (a repeated study under
+``name[i]``, i its position in ``analyses:``), so the report reads every result alike.
 """
 
 from __future__ import annotations
@@ -83,14 +85,16 @@ def run_analyses(case: Case, progress: Callable[[str], None] | None = None) -> C
     check_analyses(case)
     ctx = context(case, progress=progress)
     for index, entry in enumerate(case.model.analyses):
-        if entry.step in ctx.results:
-            continue
         study = STUDIES.get(entry.step)
         if study is None:
-            ctx.run_step(entry.step, entry.options)
-        else:
-            ctx.progress(study.title or study.name)
-            result = study.run(case, entry.options, index)
-            result.title = study.title or study.name
-            ctx.results[entry.step] = result
+            if entry.step not in ctx.results:  # a step runs once (it may have run as a dependency)
+                ctx.run_step(entry.step, entry.options)
+            continue
+        # a study may be listed several times with other options (a weight sweep and an altitude
+        # sweep): each runs, the later ones under "name[i]" (i its position in analyses:)
+        key = entry.step if entry.step not in ctx.results else f"{entry.step}[{index}]"
+        ctx.progress(study.title or study.name)
+        result = study.run(case, entry.options, index)
+        result.title = study.title or study.name
+        ctx.results[key] = result
     return ctx
