@@ -46,6 +46,15 @@ def reports(session: nox.Session) -> None:
 
 
 @nox.session
+def studies(session: nox.Session) -> None:
+    """The PrandtlPlane take-off studies of ``cases/studies/`` (each extends a shipped case) into
+    ``reports/studies/``. AVL maps come from the map cache (cold: about 45 s per map set)."""
+    session.install("-e", ".")
+    session.run("tocert", "run", *sorted(str(p) for p in Path("cases/studies").glob("*.yaml")),
+                "-o", "reports/studies", *session.posargs)
+
+
+@nox.session
 def validation(session: nox.Session) -> None:
     """Compare tocert with the public references of validation/; writes reports/validation/."""
     session.install("-e", ".")

@@ -253,7 +253,8 @@ def splice_case(case: Case, changes: dict[str, Any]) -> Case | None:
     data = splice_data(case.model, changes)
     if data is None:
         return None
-    return case_from_dict(data, name=str(case.path), path=case.path, allow_outside_files=case.allow_outside_files)
+    return case_from_dict(data, name=str(case.path), path=case.path, allow_outside_files=case.allow_outside_files,
+                          root=case.root)
 
 
 def canonical_update(new: Any, old: Any, old_canonical: Any) -> Any:

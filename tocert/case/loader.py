@@ -68,7 +68,9 @@ class Case:
     """A validated case: the model, its file, its SHA-256 and the provenance of its inputs.
 
     ``allow_outside_files`` lets the files the case refers to lie outside the case file's folder
-    tree (an explicit choice of the user, never of the case file).
+    tree (an explicit choice of the user, never of the case file). ``root`` is the folder whose
+    tree the references must stay in and relative to which they resolve: the case file's folder,
+    or, for a case that ``extends`` a base case, the base case's folder (:func:`load_case`).
     """
 
     model: CaseModel
@@ -76,6 +78,13 @@ class Case:
     sha256: str
     provenance: dict[str, Provenance] = field(default_factory=dict)
     allow_outside_files: bool = False
+    root: Path | None = None
+
+    @property
+    def base_file(self) -> Path:
+        """The file whose folder the case's references are relative to (the case file, or a file of
+        the base case's folder for an extending case)."""
+        return self.path if self.root is None else self.root / self.path.name
 
     @property
     def stem(self) -> str:
@@ -91,7 +100,7 @@ class Case:
             names something that is not a regular file or is larger than :data:`MAX_FILE_BYTES`.
             A missing file is not an error here (callers say "file not found").
         """
-        return resolve_reference(self.path, relative, file=str(self.path), key=key,
+        return resolve_reference(self.base_file, relative, file=str(self.path), key=key,
                                  allow_outside=self.allow_outside_files, must_exist=False)
 
 
@@ -341,8 +350,55 @@ def load_case(path: str | Path, *, allow_outside_files: bool = False) -> Case:
     name = str(path)
     data, raw_bytes = read_yaml(path)
     check_folder_name(path.stem, file=name)
+    root = None
+    if isinstance(data, dict) and EXTENDS in data:
+        data, base_bytes, root = _extend(data, path, name, allow_outside_files)
+        raw_bytes += b"\0" + base_bytes  # the SHA-256 covers the study and its base case
     return case_from_dict(data, name=name, sha256=hashlib.sha256(raw_bytes).hexdigest(), path=path,
-                          allow_outside_files=allow_outside_files)
+                          allow_outside_files=allow_outside_files, root=root)
+
+
+#: top-level keys of a case that builds on another case file (a study on a shipped case)
+EXTENDS, OVERRIDES = "extends", "set"
+
+
+def _extend(data: dict, path: Path, name: str, allow_outside: bool) -> tuple[dict, bytes, Path]:
+    """The mapping of a case that ``extends`` a base case: the base's mapping, the top-level keys
+    of the case in place of the base's, then the ``set:`` key-path overrides.
+
+    The base must be a case file of the case's folder or of the folder above (``cases/studies/x.yaml``
+    extends ``../prandtlplane_ms1.yaml``) and must not extend another. The references of the merged
+    case (AVL geometry) resolve relative to the base's folder and stay in its tree.
+
+    Returns
+    -------
+    (merged mapping, base file bytes, base folder)
+    """
+    from .keypaths import KeyPathError, set_in
+
+    data = dict(data)
+    rel = data.pop(EXTENDS)
+    base = resolve_reference(path, rel, file=name, key=EXTENDS, allow_outside=True)
+    here = path.parent.resolve()
+    if not allow_outside and base.parent not in (here, here.parent):
+        raise CaseError(name, EXTENDS, f"{shorten(rel)}: the base case must be a case file of this folder or of"
+                                       " the folder above")
+    base_data, base_bytes = read_yaml(base)
+    if not isinstance(base_data, dict):
+        raise CaseError(str(base), "", "expected a mapping of case keys at the top level, got "
+                                       f"{type(base_data).__name__}")
+    if EXTENDS in base_data:
+        raise CaseError(name, EXTENDS, f"{shorten(rel)} extends another case itself: extend the final case")
+    overrides = data.pop(OVERRIDES, {}) or {}
+    if not isinstance(overrides, dict) or not all(isinstance(k, str) for k in overrides):
+        raise CaseError(name, OVERRIDES, "expected a mapping of key paths (aircraft.mass) to values")
+    merged = {**base_data, **data}
+    for key, value in overrides.items():
+        try:
+            merged = set_in(merged, key, value)
+        except KeyPathError as exc:
+            raise CaseError(name, f"{OVERRIDES}.{shorten(key, 60)}", str(exc)) from None
+    return merged, base_bytes, base.parent
 
 
 def check_folder_name(folder: str, *, file: str, key: str = "") -> str:
@@ -368,7 +424,7 @@ def check_folder_name(folder: str, *, file: str, key: str = "") -> str:
 
 
 def case_from_dict(data: Any, *, name: str = "<case>", sha256: str = "", path: Path | None = None,
-                   allow_outside_files: bool = False) -> Case:
+                   allow_outside_files: bool = False, root: Path | None = None) -> Case:
     """Validate an already-parsed case mapping (used by sweeps that modify a base case).
 
     With a ``path``, the files the case refers to are checked too (inside the case's folder tree,
@@ -389,7 +445,7 @@ def case_from_dict(data: Any, *, name: str = "<case>", sha256: str = "", path: P
     except InputRangeError as exc:
         raise CaseError(name, exc.path, exc.message) from None
     case = Case(model=model, path=Path(path or name), sha256=sha256, provenance=provenance,
-                allow_outside_files=allow_outside_files)
+                allow_outside_files=allow_outside_files, root=root)
     if path is not None:
         _check_references(case, name)
     return case
@@ -399,7 +455,7 @@ def _check_references(case: Case, name: str) -> None:
     """The files a case refers to exist, are regular files and lie in its folder tree."""
     geometry = getattr(case.model.aircraft.aerodynamics, "geometry", None)
     if geometry is not None:
-        resolve_reference(case.path, geometry, file=name, key="aircraft.aerodynamics.geometry",
+        resolve_reference(case.base_file, geometry, file=name, key="aircraft.aerodynamics.geometry",
                           allow_outside=case.allow_outside_files)
 
 

@@ -193,7 +193,7 @@ def report_context(ctx: Context, summ: dict[str, Any], progress: Callable[[str],
     for step, result in ctx.results.items():
         for name, frame in result.tables.items():
             step_tables.append({"name": name, "step": step, "table": tables.frame_table(frame),
-                                "csv": f"data/{name}.csv"})
+                                "csv": f"data/{name}.csv", "conclusions": list(frame.attrs.get("conclusions", []))})
     inputs = case.rows
     assumptions = list(ASSUMPTIONS)
     for result in ctx.results.values():

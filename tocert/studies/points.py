@@ -157,6 +157,8 @@ class Point:
     lean : take the lean path (:class:`PointFactory`): derived problem, only what the outputs need
     template : content hash of ``base`` and ``case_path``, under which a worker keeps the
         validated base case and its problem (lean points)
+    case_root : the folder the base case's references resolve in when it extends another case
+        (:attr:`tocert.case.loader.Case.root`), else ``""``
     """
 
     kind: str
@@ -169,6 +171,12 @@ class Point:
     changes: dict[str, Any] = field(default_factory=dict)
     lean: bool = False
     template: str = ""
+    case_root: str = ""
+
+    def validated(self, raw: dict) -> Case:
+        """``raw`` validated as a case at this point's file (and root)."""
+        return case_from_dict(raw, name=self.case_path, path=Path(self.case_path),
+                              root=Path(self.case_root) if self.case_root else None)
 
     @property
     def raw(self) -> dict:
@@ -221,10 +229,12 @@ def make_point(base: Case, raw: dict, *, kind: str, steps: list[str], outputs: l
     """
     raw = dict(raw)
     raw["analyses"] = list(steps)
-    case = case_from_dict(raw, name=str(base.path), path=base.path, allow_outside_files=base.allow_outside_files)
+    case = case_from_dict(raw, name=str(base.path), path=base.path, allow_outside_files=base.allow_outside_files,
+                          root=base.root)
     extra = dict(extra or {})
     key = content_key(case, kind, tuple(steps), tuple(outputs), extra)
-    return Point(kind, raw, str(base.path), tuple(steps), tuple(outputs), extra, key), case
+    return Point(kind, raw, str(base.path), tuple(steps), tuple(outputs), extra, key,
+                 case_root=str(base.root or "")), case
 
 
 def _touches(changes: dict[str, Any], prefix: str) -> bool:
@@ -283,7 +293,7 @@ class PointFactory:
         raw = dict(self.raw)
         raw["analyses"] = list(self.steps)
         path = self.case.path
-        case = case_from_dict(raw, name=str(path), path=path)
+        case = case_from_dict(raw, name=str(path), path=path, root=self.case.root)
         geometry = _geometry_digest(case)
         text = json.dumps({"tocert": __version__, "raw": raw, "path": str(path), "geometry": geometry},
                           sort_keys=True, separators=(",", ":"), allow_nan=True, default=str)
@@ -328,7 +338,7 @@ class PointFactory:
         steps, outputs = tuple(self.steps), tuple(self.outputs)
         key = _key(content, self.kind, steps, outputs, extra, geometry)
         point = Point(self.kind, b.raw, str(self.case.path), steps, outputs, extra, key, dict(changes), True,
-                      b.template)
+                      b.template, str(self.case.root or ""))
         return point, case, env
 
 
@@ -443,7 +453,7 @@ def _remember_base(template: str, case: Case) -> _BaseProblem:
 def _base_of(point: Point) -> _BaseProblem:
     entry = _BASES.get(point.template)
     if entry is None:
-        case = case_from_dict(point.base, name=point.case_path, path=Path(point.case_path))
+        case = point.validated(point.base)
         entry = _remember_base(point.template, case)
     return entry
 
@@ -481,7 +491,7 @@ def point_inputs(point: Point, changes: dict[str, Any] | None = None) -> PointIn
         except Exception:  # noqa: BLE001 - the re-validation below raises the input error, or computes
             pass
     raw = replace_values(point.base, changes) if changes else point.base
-    case = case_from_dict(raw, name=point.case_path, path=Path(point.case_path))
+    case = point.validated(raw)
     if point.lean:
         return PointInputs(case, lean_problem(build_problem(case), point.steps, point.outputs))
     return PointInputs(case)

@@ -1,0 +1,22 @@
+# Study: in and out of ground effect on the AVL-map A320-200 (the conventional reference of [Bianchi-MSc] §6.9) ([Bianchi-MSc] §6.8, table 6.5 compares the
+# segments in and out of ground effect). The base case is the shipped AVL case; its estimates and sources apply.
+extends: ../a320_200_avl.yaml
+title: "Study: A320-200 (AVL maps) in and out of ground effect"
+description: >
+  The same take-off with the AVL maps built with the ground plane (Z-symmetry, in ground effect) and without it
+  (free air): what ground effect does to each segment of the conventional wing. Compare with the MS1 study
+  (ms1_ground_effect.yaml). VR is determined from FAR 25.107(e) for each.
+analyses:
+  - takeoff_aeo
+  - speeds
+  - balanced_field
+  - takeoff_engine_out
+  - step: sweep
+    options:
+      name: ground_effect
+      title: "In (true) and out (false) of ground effect ([Bianchi-MSc] §6.8)"
+      parameters:
+        - path: aircraft.aerodynamics.ground_effect
+          label: AVL maps with the ground plane
+          values: [true, false]
+      outputs: [S_ground_roll, S_rotation, S_transition, TOD_AEO, TOD_OEI, TODR, V_R, V_LOF, V_2, rotation_rate_mean]

@@ -1,0 +1,49 @@
+"""Sweep conclusions are read off the table: trend, change, optimum, points that did not complete."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from tocert.constants import KNOT
+from tocert.studies.conclusions import sweep_conclusions
+
+
+def _frame(y, outcome=None, z=None):
+    d = {"m [kg]": [60e3, 70e3, 80e3, 90e3][:len(y)], "TODR [m]": y,
+         "outcome": outcome or ["completed"] * len(y)}
+    if z is not None:
+        d["h [m]"] = z
+    return pd.DataFrame(d)
+
+
+def test_rising_flat_and_optimum_are_told_apart():
+    par = [("m [kg]", "mass", "kg")]
+    out = [("TODR [m]", "TODR", "m")]
+    (rise,) = sweep_conclusions(_frame([1800.0, 2000.0, 2300.0]), par, out)
+    assert rise.startswith("TODR rises from 1 800 m to 2 300 m (+27.8%)") and "60 000 kg to 80 000 kg" in rise
+    (flat,) = sweep_conclusions(_frame([2000.0, 2000.5, 2001.0]), par, out)
+    assert "stays at 2 000 m" in flat
+    (opt,) = sweep_conclusions(_frame([2100.0, 1900.0, 2050.0]), par, out)
+    assert "not monotonic" in opt and "lowest, 1 900 m, at mass = 70 000 kg" in opt
+    # changing a number of the table changes the sentence (nothing is typed in)
+    (other,) = sweep_conclusions(_frame([1800.0, 2000.0, 2400.0]), par, out)
+    assert "2 400 m (+33.3%)" in other
+
+
+def test_failed_points_are_counted_and_left_out():
+    f = _frame([1800.0, math.nan, 2300.0], outcome=["completed", "tail_strike", "completed"])
+    first, second = sweep_conclusions(f, [("m [kg]", "mass", "kg")], [("TODR [m]", "TODR", "m")])
+    assert first.startswith("1 of 3 points did not complete (tail_strike: 1)")
+    assert "1 800 m to 2 300 m" in second
+
+
+def test_two_parameters_give_one_sentence_per_curve_and_speeds_in_knots():
+    f = pd.DataFrame({"m [kg]": [60e3, 70e3, 60e3, 70e3], "h [m]": [0.0, 0.0, 1000.0, 1000.0],
+                      "V_R [m/s]": np.array([140.0, 150.0, 141.0, 152.0]) * KNOT, "outcome": ["completed"] * 4})
+    s = sweep_conclusions(f, [("m [kg]", "mass", "kg"), ("h [m]", "elevation", "m")], [("V_R [m/s]", "V_R", "m/s")])
+    assert len(s) == 2
+    assert s[0].startswith("V_R (elevation 0 m) rises from 140.0 kt to 150.0 kt")
+    assert s[1].startswith("V_R (elevation 1 000 m) rises from 141.0 kt to 152.0 kt")
