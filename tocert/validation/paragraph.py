@@ -24,19 +24,8 @@ LINK = "../validation/index.html"
 
 def validation_paragraph(rows: Iterable[Any], titles: Mapping[str, str] | None = None,
                          link: str | None = None) -> str:
-    """The validation status of the model in one paragraph.
-
-    Parameters
-    ----------
-    rows : validation rows (``validation.json`` dicts or :class:`.runner.Row`)
-    titles : reference id → title (default: the rows' ``title`` when they have one, else the id)
-    link : where the full validation report is (a relative URL or path), named at the end
-
-    Returns
-    -------
-    str
-        Plain text; deterministic for the same rows.
-    """
+    """The validation status of the model in one paragraph: the function of the same name of
+    :mod:`tocert.report.validation_status` (parameters and result there), for rows of this package."""
     return adapters.validation_paragraph(list(rows), titles, link)
 
 
