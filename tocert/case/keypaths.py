@@ -20,84 +20,17 @@ validated case that the studies (:mod:`tocert.studies`, which never see a pint Q
 
 from __future__ import annotations
 
-import copy
-import re
 from typing import Any
 
 import pint
 from pydantic import BaseModel
 
 from ..units import si_unit, to_si
+from .keypath_syntax import KeyPathError, format_key_path, parse_key_path, set_in
 from .loader import Case, case_from_dict
 
-_PART = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]")
+__all__ = ["KeyPathError", "format_key_path", "parse_key_path", "set_in"]
 
-
-class KeyPathError(ValueError):
-    """A key path that is not of the form ``name.name[0].name``."""
-
-
-def parse_key_path(path: str) -> tuple[str | int, ...]:
-    """Split ``"aircraft.gear.cg_height"`` or ``"analyses[0].step"`` into its parts.
-
-    Raises
-    ------
-    KeyPathError
-        For an empty path or one with characters outside names, dots and ``[index]``.
-    """
-    if not isinstance(path, str) or not path.strip():
-        raise KeyPathError(f"{path!r}: expected a key path such as 'aircraft.mass'")
-    parts: list[str | int] = []
-    pos = 0
-    text = path.strip()
-    while pos < len(text):
-        if text[pos] == "." and parts and not isinstance(parts[-1], type(None)):
-            pos += 1
-        m = _PART.match(text, pos)
-        if m is None:
-            raise KeyPathError(f"{path!r}: expected a key path such as 'aircraft.mass' or 'runway.elevation'")
-        parts.append(m.group(1) if m.group(1) is not None else int(m.group(2)))
-        pos = m.end()
-    return tuple(parts)
-
-
-def format_key_path(parts: tuple[str | int, ...]) -> str:
-    """Inverse of :func:`parse_key_path`."""
-    out = ""
-    for p in parts:
-        out += f"[{p}]" if isinstance(p, int) else (f".{p}" if out else p)
-    return out
-
-
-def set_in(raw: dict, path: str, value: Any) -> dict:
-    """A deep copy of ``raw`` with ``value`` at ``path`` (intermediate mappings are created).
-
-    Unknown keys are not rejected here: the validation of the result rejects them with the
-    loader's usual message (key path, "did you mean").
-    """
-    parts = parse_key_path(path)
-    out = copy.deepcopy(raw)
-    node: Any = out
-    for i, part in enumerate(parts[:-1]):
-        nxt = parts[i + 1]
-        if isinstance(part, int):
-            if not isinstance(node, list) or part >= len(node):
-                raise KeyPathError(f"{path!r}: {format_key_path(parts[:i + 1])} is not an item of a list")
-            node = node[part]
-            continue
-        if not isinstance(node, dict):
-            raise KeyPathError(f"{path!r}: {format_key_path(parts[:i])} is not a mapping")
-        if part not in node or node[part] is None:
-            node[part] = [] if isinstance(nxt, int) else {}
-        node = node[part]
-    last = parts[-1]
-    if isinstance(last, int):
-        if not isinstance(node, list) or last >= len(node):
-            raise KeyPathError(f"{path!r}: {format_key_path(parts)} is not an item of a list")
-    elif not isinstance(node, dict):
-        raise KeyPathError(f"{path!r}: {format_key_path(parts[:-1])} is not a mapping")
-    node[last] = value
-    return out
 
 
 def get_in(obj: Any, path: str) -> Any:

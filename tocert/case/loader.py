@@ -23,6 +23,7 @@ from pydantic import BaseModel, ValidationError
 
 from ..outdir import folder_name_problem
 from ..units import UnitParseError, quantity_text, shorten
+from .keypath_syntax import KeyPathError, set_in
 from .schema import CaseModel, InputRangeError, check_consistency
 
 #: provenance classes a case value may declare (docs/references.md, "Provenance classes")
@@ -374,8 +375,6 @@ def _extend(data: dict, path: Path, name: str, allow_outside: bool) -> tuple[dic
     -------
     (merged mapping, base file bytes, base folder)
     """
-    from .keypaths import KeyPathError, set_in
-
     data = dict(data)
     rel = data.pop(EXTENDS)
     base = resolve_reference(path, rel, file=name, key=EXTENDS, allow_outside=True)
