@@ -18,7 +18,7 @@ import hashlib
 import json
 import os
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from operator import mul
 from pathlib import Path
 from typing import Any
@@ -257,6 +257,24 @@ class AeroMaps:
         }
         args.update(kw)
         return AeroMaps(self.data, **args)
+
+    def with_moment_shift(self, k: float) -> AeroMaps:
+        """Copy with the moment reference moved ``k`` chords aft: C_M' = C_M + k C_L for the pairs
+        (CM, CL), (CM_de, CL_de), (CM_q, CL_q), (CM_a, CL_a), at every grid point in and out of
+        ground effect (:func:`tocert.airplane.cg.shift_cg`)."""
+        pairs = (("CM", "CL"), ("CM_de", "CL_de"), ("CM_q", "CL_q"), ("CM_a", "CL_a"))
+
+        def moved(table: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+            out = dict(table)
+            for m, lift in pairs:
+                if m in table and lift in table:
+                    out[m] = np.asarray(table[m], dtype=float) + k * np.asarray(table[lift], dtype=float)
+            return out
+
+        meta = {**self.data.meta, "moment_reference_shift_chords": float(k)}
+        data = replace(self.data, fields=moved(self.data.fields), oge=moved(self.data.oge), meta=meta)
+        return AeroMaps(data, CD0=self.CD0, CL_max=self.CL_max, in_ground_effect=self.in_ground_effect,
+                        blend_length=self.blend_length)
 
     # -- evaluation
     def _theta_weights(self, alpha: float, deriv: bool) -> tuple[int, tuple[float, float, float, float]]:

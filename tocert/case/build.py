@@ -19,6 +19,7 @@ import numpy as np
 
 from ..airplane.aero import AeroModel, AnalyticAero, oswald_to_k
 from ..airplane.avl_geometry import Geometry
+from ..airplane.cg import shift_cg
 from ..airplane.engines import Engines
 from ..airplane.geometry import GearGeometry
 from ..airplane.model import Airplane, Environment, stall_speed_tas
@@ -159,9 +160,11 @@ def build_airplane(case: Case, aero: AeroModel | None = None) -> Airplane:
     engines = Engines(count=e.count, static_thrust=to_si(e.static_thrust), bypass_ratio=e.bypass_ratio,
                       model=e.thrust_model, altitude_exponent=e.altitude_exponent,
                       gas_generator=e.gas_generator_function, thrust_line_below_cg=to_si(e.thrust_line_below_cg))
-    return Airplane(name=a.name, mass=to_si(a.mass), reference_area=to_si(a.reference_area), span=to_si(a.span),
-                    chord=to_si(a.mean_aerodynamic_chord), pitch_inertia=to_si(a.pitch_inertia), gear=gear,
-                    engines=engines, aero=aero if aero is not None else build_aero(case))
+    airplane = Airplane(name=a.name, mass=to_si(a.mass), reference_area=to_si(a.reference_area), span=to_si(a.span),
+                        chord=to_si(a.mean_aerodynamic_chord), pitch_inertia=to_si(a.pitch_inertia), gear=gear,
+                        engines=engines, aero=aero if aero is not None else build_aero(case))
+    # the gear arms and moment coefficients (or the AVL geometry) refer to the reference CG
+    return airplane if a.cg_shift is None else shift_cg(airplane, to_si(a.cg_shift))
 
 
 def elevator_law(el: Elevator) -> ElevatorLaw:
@@ -435,6 +438,8 @@ def derive_problem(problem: Problem, case: Case, changed: Collection[str]) -> Pr
     if not all(any(_overlaps(c, q) for q in DERIVABLE_INPUTS) for c in changed) or touches("analyses"):
         return None
     m = case.model
+    if m.aircraft.cg_shift is not None:
+        return None  # the problem's aerodynamics are moved to the shifted CG: build in full
     updates: dict[str, Any] = {}
     table = problem.runway_conditions
     if touches("runway.conditions"):

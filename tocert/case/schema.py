@@ -339,6 +339,11 @@ class Aircraft(Strict):
     minimum_control_speeds: MinimumControlSpeeds | None = None
     #: wheel brakes and tyres (FAR 25.109(c) wet braking)
     brakes: Brakes = Field(default_factory=lambda: Brakes())  # noqa: PLW0108 (Brakes is defined below)
+    #: CG position aft (negative: forward) of the CG that the gear arms and the moment coefficients (or the
+    #: AVL geometry) refer to: gear arms and moment reference move with it (CG-range studies)
+    cg_shift: Annotated[Q, QuantitySpec("[length]", "0.3 m", lo="-5 m", hi="5 m",
+                                        description="CG shift aft of the reference CG with unit, negative forward")] \
+        | None = None
 
 
 class MinimumControlSpeeds(Strict):
@@ -687,6 +692,13 @@ def check_consistency(model: CaseModel) -> None:
                 f"{rw.elevation:~P}: expected an outside air temperature between {lo - 273.15:g} °C and "
                 f"{hi - 273.15:g} °C"))
     a = model.aircraft
+    if a.cg_shift is not None:
+        dc, dx = a.gear.main_gear_aft_of_cg.to_base_units().m, a.cg_shift.to_base_units().m
+        if not dc - dx >= 0.05 - 1e-12:
+            raise InputRangeError("aircraft.cg_shift", (
+                f"{a.cg_shift:~P} puts the CG {dc - dx:.3g} m ahead of the main gear "
+                f"(aircraft.gear.main_gear_aft_of_cg = {a.gear.main_gear_aft_of_cg:~P}): expected at most "
+                f"{dc - 0.05:.3g} m aft, the CG at least 0.05 m ahead of the main gear"))
     mass, inertia = a.mass.to_base_units().m, a.pitch_inertia.to_base_units().m
     k_y = math.sqrt(inertia / mass)
     if not RADIUS_OF_GYRATION_M[0] <= k_y <= RADIUS_OF_GYRATION_M[1]:

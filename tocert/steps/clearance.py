@@ -54,7 +54,7 @@ from dataclasses import replace
 
 import pandas as pd
 
-from ..airplane.aero import AnalyticAero
+from ..airplane.cg import shift_cg
 from ..airplane.model import Airplane
 from ..case.loader import CaseError
 from ..case.options import TailClearanceSettings
@@ -107,29 +107,13 @@ def over_rotation(pilot: ElevatorLaw, opt: TailClearanceSettings, airplane: Airp
             pilot.with_deflection(pilot.deflection_r + opt.elevator_increment), procedure)
 
 
-def shift_cg_aft(airplane, dx: float):
+def shift_cg_aft(airplane: Airplane, dx: float) -> tuple[Airplane, str]:
     """The airplane with its CG ``dx`` [m] aft, main-gear contact fixed; (airplane, warning or '').
 
-    Notes
-    -----
-    Gear arms: d_c' = d_c − Δx, l_n' = l_n + Δx (thesis fig 2.4). Moment transfer of the analytic
-    coefficients to the new CG (lift acts Δx ahead of it; drag's lever arm neglected):
-    C_M' = C_M + C_L Δx / c̄ for (C_M0, C_L0), (C_Mα, C_Lα), (C_Mδe, C_Lδe), (C_Mq, C_Lq).
+    :func:`tocert.airplane.cg.shift_cg` (gear arms, moment transfer of analytic and map
+    aerodynamics); the warning is empty (kept for the scenario's notes).
     """
-    g = airplane.gear
-    if not dx < g.dc:
-        raise ValueError(f"cg_range = {dx:g} m puts the CG at or behind the main gear (d_c = {g.dc:g} m):"
-                         " the airplane would tip back; use a CG range below d_c")
-    gear = replace(g, dc=g.dc - dx, nose_arm=g.nose_arm + dx)
-    aero, warning = airplane.aero, ""
-    if isinstance(aero, AnalyticAero):
-        k = dx / airplane.chord
-        aero = replace(aero, CM0=aero.CM0 + k * aero.CL0, CM_alpha=aero.CM_alpha + k * aero.CL_alpha,
-                       CM_de=aero.CM_de + k * aero.CL_de, CM_q=aero.CM_q + k * aero.CL_q)
-    elif dx > 0:
-        warning = ("aft-CG scenario: the aerodynamic moments of the map-based model keep their CG;"
-                   " only the gear arms are shifted")
-    return airplane.with_(gear=gear, aero=aero), warning
+    return shift_cg(airplane, dx), ""
 
 
 def _finding(res: ClearanceResult, label: str, min_clearance: float) -> Finding:
