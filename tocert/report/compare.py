@@ -58,6 +58,9 @@ class ComparedCase:
     trajectories: dict = field(default_factory=dict)
     stall_speed_tas: float = math.nan
     airplane: str = ""
+    #: design parameters the field length scales with: wing loading [N/m²], static thrust-to-weight
+    #: [-], CL_max [-], density ratio [-] and the take-off parameter TOP25 [lb/ft²]
+    design: dict[str, float] = field(default_factory=dict)
 
 
 # ---------------------------------------------------------------- tables and sentences (pure)
@@ -122,6 +125,41 @@ def over_vs_rows(cases: Sequence[ComparedCase]) -> tuple[list[dict[str, Any]], l
         if any(math.isfinite(x) for x in ratios):
             rows.append({"name": n, "ratios": ratios})
     return rows, [r[0] if r else "—" for r in refs]
+
+
+#: field lengths compared per unit of the take-off parameter
+NORMALISED_QUANTITIES = ("TODR", "TOD_AEO", "TOD_OEI", "ASD", "BFL")
+
+
+def normalised_rows(cases: Sequence[ComparedCase]) -> list[dict[str, Any]]:
+    """The design parameters and the field lengths per unit of the take-off parameter TOP25.
+
+    TOP25 = (W/S)/(σ C_Lmax T/W) ([Roskam1985] Part I §3.4, [Raymer2018] §5.3;
+    :func:`tocert.performance.sizing.takeoff_parameter`) carries wing loading, lift capability and
+    thrust-to-weight: two airplanes at equal TOP25 would need the same field length if the
+    correlation told all, so the ratio field length / TOP25 compares what it leaves out (technique,
+    ground effect, rotation, drag). Rows: name, description, unit, value per case, difference to the
+    reference case [%].
+    """
+    from ..constants import G0
+
+    specs = [("W/S", "wing loading at take-off", "kg/m²", lambda c: c.design.get("wing_loading", math.nan) / G0),
+             ("T/W", "static thrust-to-weight, all engines", "-", lambda c: c.design.get("thrust_to_weight", math.nan)),
+             ("CL_max", "take-off maximum lift coefficient", "-", lambda c: c.design.get("CL_max", math.nan)),
+             ("TOP25", "take-off parameter (W/S)/(σ CL_max T/W)", "lb/ft²", lambda c: c.design.get("TOP25", math.nan))]
+    rows = []
+    for name, desc, unit, get in specs:
+        values = [float(get(c)) for c in cases]
+        rows.append({"name": name, "description": desc, "unit": unit, "values": values,
+                     "diff_pct": [relative_difference(v, values[0]) for v in values[1:]]})
+    for n in NORMALISED_QUANTITIES:
+        values = [_value(c.summary, n) / c.design.get("TOP25", math.nan) for c in cases]
+        if not any(math.isfinite(v) for v in values):
+            continue
+        rows.append({"name": f"{n} / TOP25", "description": f"{n} per unit of the take-off parameter",
+                     "unit": "m/(lb/ft²)", "values": values,
+                     "diff_pct": [relative_difference(v, values[0]) for v in values[1:]]})
+    return rows
 
 
 def segment_rows(cases: Sequence[ComparedCase]) -> list[dict[str, Any]]:
@@ -233,6 +271,13 @@ def sentences(cases: Sequence[ComparedCase]) -> list[str]:
             if r["name"] in ("V_LOF", "V_2", "V_R") and all(math.isfinite(x) for x in r["ratios"]):
                 out.append(f"{r['name']} is {r['ratios'][1]:.3f} {refs[1]} for the {other.label} and "
                            f"{r['ratios'][0]:.3f} {refs[0]} for the {ref.label}.")
+        norm = {r["name"]: r for r in normalised_rows([ref, other])}
+        top, todr = norm.get("TOP25"), norm.get("TODR / TOP25")
+        if top and todr and all(math.isfinite(x) for x in (*top["values"], *todr["values"])):
+            out.append(f"Per unit of the take-off parameter TOP25 (wing loading over lift and thrust-to-weight: "
+                       f"{top['values'][1]:.0f} lb/ft² for the {other.label}, {top['values'][0]:.0f} for the "
+                       f"{ref.label}), the {other.label}'s TODR is {_comparative(todr['diff_pct'][0], 'm')} the "
+                       f"{ref.label}'s: {todr['values'][1]:.2f} against {todr['values'][0]:.2f} m/(lb/ft²).")
         for r in peak_rows([ref, other]):
             if r["name"] in ("nz", "theta", "omega") and math.isfinite(r["diff_pct"][0]):
                 a, b = r["values"]
@@ -324,7 +369,19 @@ def compared_case(ctx: Context, label: str | None = None) -> ComparedCase:
     return ComparedCase(
         label=label or p.airplane.name, summary=json_safe(case_report.summary(ctx)),
         descriptions={n: q.description for r in ctx.results.values() for n, q in r.quantities.items()},
-        trajectories=trajectories, stall_speed_tas=stall_speed_tas(p.airplane, p.env), airplane=p.airplane.name)
+        trajectories=trajectories, stall_speed_tas=stall_speed_tas(p.airplane, p.env), airplane=p.airplane.name,
+        design=design_parameters(p.airplane, p.env))
+
+
+def design_parameters(airplane: Any, env: Any) -> dict[str, float]:
+    """W/S [N/m²], static T/W, CL_max, σ and TOP25 [lb/ft²] of an airplane on its runway (SI in)."""
+    from ..performance.sizing import takeoff_parameter
+
+    w, s = airplane.weight, airplane.reference_area
+    thrust = airplane.engines.count * airplane.engines.static_thrust
+    return {"wing_loading": w / s, "thrust_to_weight": thrust / w, "CL_max": airplane.aero.CL_max,
+            "sigma": env.air.density_ratio,
+            "TOP25": takeoff_parameter(w, s, env.air.density, airplane.aero.CL_max, thrust)}
 
 
 @dataclass(frozen=True)
@@ -372,6 +429,7 @@ def build_comparison_report(spec: ComparisonSpec, cases: Sequence[ComparedCase],
                   for c, v in zip(cases, verdicts, strict=False)],
         "labels": [c.label for c in cases], "groups": quantity_groups, "over_vs": over_vs,
         "vs_refs": vs_refs, "segments": segment_rows(cases), "peaks": peak_rows(cases),
+        "normalised": normalised_rows(cases),
         "sentences": out_summary["sentences"], "figures": figs, "validation": validation,
     }
     return ComparisonReport(out_summary, context, all(v["passed"] for v in verdicts))

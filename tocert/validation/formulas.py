@@ -9,9 +9,7 @@ from __future__ import annotations
 import math
 
 from ..constants import FOOT, G0, RHO0
-
-#: pound-force [N] (exact: 0.45359237 kg × 9.80665 m/s²)
-LBF = 0.45359237 * G0
+from ..performance.sizing import top25_field_length  # noqa: F401 - a formula of the rows (expected_formula)
 
 
 def ground_roll_coefficients(thrust: float, weight: float, friction: float, density: float, area: float,
@@ -152,20 +150,3 @@ def torenbeek_bfl(weight: float, area: float, density: float, CL_max: float, sta
     lead = 0.863 / (1.0 + 2.3 * (gamma2 - gamma2_min))
     return (lead * ((weight / area) / (density * g * cl2) + screen_height) * (1.0 / (t_mean_over_w - mu_eq) + 2.7)
             + 655.0 * FOOT / math.sqrt(density / RHO0))
-
-
-def top25_field_length(weight: float, area: float, density: float, CL_max: float, static_thrust: float) -> float:
-    """FAR 25 take-off field length [m] from the take-off parameter TOP25.
-
-    Notes
-    -----
-    .. math:: s_{TOFL} = 37.5\\ \\text{ft}/(\\text{lb/ft}^2)\\ \\cdot TOP_{25}, \\qquad
-              TOP_{25} = \\frac{(W/S)_{TO}}{\\sigma\\,C_{L\\max,TO}\\,(T/W)_{TO}}
-
-    with W/S in lb/ft², σ = ρ/ρ0 and the static take-off thrust: the FAR 25 field-length
-    correlation of [Roskam1985] Part I §3.4 (eq 3.8), the take-off parameter that [Raymer2018]
-    §5.3 plots field lengths against.
-    """
-    ws_psf = (weight / area) * FOOT * FOOT / LBF
-    top = ws_psf / ((density / RHO0) * CL_max * (static_thrust / weight))
-    return 37.5 * top * FOOT
