@@ -52,6 +52,7 @@ def studies(session: nox.Session) -> None:
     session.install("-e", ".")
     session.run("tocert", "run", *sorted(str(p) for p in Path("cases/studies").glob("*.yaml")),
                 "-o", "reports/studies", *session.posargs)
+    session.run("python", "-m", "tocert.report.study_index", "reports/studies")
 
 
 @nox.session

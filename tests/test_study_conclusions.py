@@ -47,3 +47,24 @@ def test_two_parameters_give_one_sentence_per_curve_and_speeds_in_knots():
     assert len(s) == 2
     assert s[0].startswith("V_R (elevation 0 m) rises from 140.0 kt to 150.0 kt")
     assert s[1].startswith("V_R (elevation 1 000 m) rises from 141.0 kt to 152.0 kt")
+
+
+def test_study_index_lists_every_study_with_its_conclusions(tmp_path):
+    import json
+
+    from tocert.report.study_index import main, write_study_index
+
+    for name, ok in (("a_study", True), ("b_study", False)):
+        d = tmp_path / name
+        d.mkdir()
+        summary = {"case": {"title": f"Study {name}", "file": f"{name}.yaml", "sha256": "ab" * 32},
+                   "findings": [{"id": "25.107(e)(3)", "kind": "requirement", "passed": ok}],
+                   "conclusions": {"sweep_x": [f"TODR rises in {name}."]}}
+        (d / "summary.json").write_text(json.dumps(summary))
+    page = write_study_index(tmp_path).read_text()
+    assert page.index("Study a_study") < page.index("Study b_study")
+    assert "TODR rises in a_study." in page and "TODR rises in b_study." in page
+    assert "Requirements not met at the\nbase point: 25.107(e)(3)" in page
+    assert 'href="a_study/index.html"' in page
+    assert write_study_index(tmp_path).read_text() == page  # reproducible
+    assert main([str(tmp_path / "missing")]) == 2

@@ -111,6 +111,11 @@ def summary(ctx: Context) -> dict[str, Any]:
         "findings": findings,
     }
     out.update(extra)
+    # the sentences read off each study table (tocert.studies.conclusions), by table name
+    conclusions = {name: list(frame.attrs["conclusions"]) for r in ctx.results.values()
+                   for name, frame in r.tables.items() if frame.attrs.get("conclusions")}
+    if conclusions:
+        out["conclusions"] = conclusions
     return out
 
 

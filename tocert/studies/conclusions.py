@@ -28,14 +28,19 @@ def _fmt(x: float) -> str:
 
 
 def _value(v: object) -> str:
-    return _fmt(float(v)) if isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool) \
-        else str(v)
+    """A swept input value: integers with thin spaces, others to 4 significant digits, text as is."""
+    if not isinstance(v, (int, float, np.floating, np.integer)) or isinstance(v, bool):
+        return str(v)
+    x = float(v)
+    return f"{x:,.0f}".replace(",", " ") if abs(x) >= 1000 else f"{x:.4g}"
 
 
 def curve_sentence(name: str, unit: str, x: Sequence[object], y: np.ndarray, xlabel: str, xunit: str) -> str:
-    """One sentence on ``y`` against ``x`` (finite values only, in sweep order); speeds in kt."""
+    """One sentence on ``y`` against ``x`` (finite values only, in sweep order); speeds in kt, angles in deg."""
     if unit == "m/s":
         y, unit = np.asarray(y, dtype=float) / KNOT, "kt"
+    elif unit in ("rad", "rad/s"):
+        y, unit = np.degrees(np.asarray(y, dtype=float)), "deg" + unit[3:]
     u = f" {unit}" if unit and unit != "-" else ""
     xu = f" {xunit}" if xunit and xunit != "-" else ""
     first, last = float(y[0]), float(y[-1])
