@@ -147,7 +147,8 @@ def run_case(path: str | Path, output: str | Path = "reports", formats: tuple[st
     stages.start("figures")
     report = case_report.build_case_report(ctx, stages.note, Path(output))
     directory = write_atomically(Path(output) / case.stem,
-                                 lambda tmp: case_report.write_case_report(report, tmp, formats, stages.start))
+                                 lambda tmp: case_report.write_case_report(report, tmp, formats, stages.start),
+                                 manifest={"case": {"file": case.path.name, "sha256": case.sha256}})
     stages.finish()
     return RunOutcome(case, directory, report.summary, report.all_passed)
 
@@ -199,7 +200,8 @@ def compare_cases(cases: Sequence[str | Path] | str | Path, output: str | Path =
     stages.start("figures")
     report = cmp.build_comparison_report(spec, compared, stages.note, Path(output))
     directory = write_atomically(Path(output) / spec.name,
-                                 lambda tmp: cmp.write_comparison_report(report, tmp, formats, stages.start))
+                                 lambda tmp: cmp.write_comparison_report(report, tmp, formats, stages.start),
+                                 manifest={"cases": [{"file": c.path.name, "sha256": c.sha256} for c in loaded]})
     stages.finish()
     return CompareOutcome(directory, report.summary, report.all_passed)
 

@@ -1,12 +1,15 @@
 """The ``tocert`` command line: a thin layer over :mod:`tocert.api` with honest exit codes.
 
 Exit codes: 0 done; 1 internal error; 2 invalid input (one line naming the file, the key path,
-the value and what was expected; nothing written); 3 ``run --strict`` and a requirement failed.
+the value and what was expected; nothing written); 3 ``run --strict`` and a requirement failed,
+``diff --fail-on`` and something of that kind moved, or ``verify`` found a file that differs from
+the folder's ``MANIFEST.json``.
 Long runs show a progress bar on stderr (step i of n, then figures, HTML and PDF).
 """
 
 from __future__ import annotations
 
+import math
 import sys
 import threading
 from pathlib import Path
@@ -128,14 +131,23 @@ def main() -> None:
 @click.option("--workers", "-j", default=1, show_default=True, type=click.IntRange(min=1),
               help="Local processes computing the points of study analyses (sweep, monte_carlo, ...).")
 @click.option("--scheduler", default=None, metavar="ADDRESS", help="Dask scheduler for the study points.")
+@click.option("--junit", "junit", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="Write the compliance audit of the cases as JUnit XML (one test case per row).")
+@click.option("--summary-md", "summary_md", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="Write a Markdown summary (verdict, headline table, failed items), e.g. $GITHUB_STEP_SUMMARY.")
+@click.option("--marginal", default=2.0, show_default=True, type=click.FloatRange(min=0, max=100),
+              help="A met requirement with a margin below this percentage of its limit is marginal (JUnit, Markdown).")
 @no_cache_option
 @outside_files_option
 @debug_option
 def run(cases: tuple[Path, ...], output: Path, formats: str, strict: bool, workers: int, scheduler: str | None,
-        no_cache: bool, allow_outside_files: bool, debug: bool) -> None:
+        junit: Path | None, summary_md: Path | None, marginal: float, no_cache: bool, allow_outside_files: bool,
+        debug: bool) -> None:
     """Run the analyses of each CASE and write its report to OUTPUT/<case stem>/.
 
-    A case run before (same file, geometry and tocert) is read from the result cache.
+    A case run before (same file, geometry and tocert) is read from the result cache. With
+    --junit and --summary-md the audits of all CASES go to one JUnit file and one Markdown file,
+    written after the last case.
     """
     from .api import run_case, validate_case
     from .studies.execution import ExecutionSettings, execution
@@ -145,6 +157,7 @@ def run(cases: tuple[Path, ...], output: Path, formats: str, strict: bool, worke
     for c in cases:
         _guard(lambda c=c: validate_case(c, allow_outside_files=allow_outside_files), debug)
     any_failed = False
+    outcomes: list = []
     settings = ExecutionSettings(workers=workers, scheduler=scheduler, use_cache=not no_cache)
     for c in cases:
         with ProgressDisplay() as show, execution(settings):
@@ -152,8 +165,26 @@ def run(cases: tuple[Path, ...], output: Path, formats: str, strict: bool, worke
                                                   allow_outside_files=allow_outside_files), debug)
         verdict = "all requirements met" if outcome.all_passed else "REQUIREMENTS NOT MET"
         any_failed |= not outcome.all_passed
+        outcomes.append(outcome)
         click.echo(f"{c}: {verdict}; report in {outcome.directory}")
+    if junit is not None or summary_md is not None:
+        _guard(lambda: _write_ci_outputs(outcomes, junit, summary_md, marginal / 100), debug)
     sys.exit(EXIT_FAILED_REQUIREMENT if strict and any_failed else EXIT_OK)
+
+
+def _write_ci_outputs(outcomes: list, junit: Path | None, summary_md: Path | None, marginal: float) -> None:
+    """The JUnit XML and Markdown summary of ``run`` (:mod:`tocert.report.ci`)."""
+    from .report.ci import junit_xml, summary_markdown, write_text_atomically
+    from .report.render import json_safe
+
+    summaries = [json_safe(o.summary) for o in outcomes]
+    if junit is not None:
+        write_text_atomically(junit, junit_xml(summaries, marginal))
+        click.echo(f"JUnit results in {junit}")
+    if summary_md is not None:
+        text = summary_markdown([(s, str(o.directory)) for s, o in zip(summaries, outcomes, strict=True)], marginal)
+        write_text_atomically(summary_md, text)
+        click.echo(f"Markdown summary in {summary_md}")
 
 
 class ProgressDisplay:
@@ -339,6 +370,92 @@ def validation(output: Path, references: Path | None, strict: bool, debug: bool)
     outcome = _guard(go, debug)
     click.echo(f"{outcome.passed} of {len(outcome.rows)} rows within tolerance; report in {outcome.directory}")
     sys.exit(EXIT_FAILED_REQUIREMENT if strict and outcome.passed < len(outcome.rows) else EXIT_OK)
+
+
+def _parse_tolerances(items: tuple[str, ...]) -> dict[str, float]:
+    out: dict[str, float] = {}
+    for item in items:
+        kind, sep, value = item.partition("=")
+        try:
+            rel = float(value)
+        except ValueError:
+            rel = math.nan
+        if not sep or not (rel >= 0 and math.isfinite(rel)):
+            click.echo(f"error: --tol {_one_line(item, 80)!r}: expected KIND=RELATIVE with KIND an SI unit "
+                       "(m, m/s, rad, s, -) or 'default', e.g. m=1e-3", err=True)
+            sys.exit(EXIT_INPUT)
+        out[kind.strip()] = rel
+    return out
+
+
+@main.command()
+@click.argument("old", type=click.Path(path_type=Path))
+@click.argument("new", type=click.Path(path_type=Path))
+@click.option("--output", "-o", default=None, type=click.Path(file_okay=False, path_type=Path),
+              help="Folder receiving diff.json and diff.html (an HTML section of the differences).")
+@click.option("--rel-tol", default=None, type=click.FloatRange(min=0),
+              help="Relative tolerance of the quantities of every kind without a --tol [default: 1e-4].")
+@click.option("--tol", "tols", multiple=True, metavar="KIND=REL",
+              help="Relative tolerance of the quantities of one kind (SI unit: m, m/s, rad, s, -); repeatable.")
+@click.option("--marginal", default=2.0, show_default=True, type=click.FloatRange(min=0, max=100),
+              help="A met requirement with a margin below this percentage of its limit is marginal.")
+@click.option("--fail-on", "fail_on", multiple=True, type=click.Choice(["status", "quantity"]),
+              help="Exit with code 3 when a requirement changed status (status) or a quantity moved (quantity).")
+@debug_option
+def diff(old: Path, new: Path, output: Path | None, rel_tol: float | None, tols: tuple[str, ...], marginal: float,
+         fail_on: tuple[str, ...], debug: bool) -> None:
+    """What changed from the case report OLD to NEW (report folders or summary.json files).
+
+    Prints every input whose value or provenance changed, every quantity that moved beyond its
+    relative tolerance and every requirement whose status or margin changed.
+    """
+    from .report.diff import DEFAULT_TOLERANCE, DiffInputError, diff_html, diff_reports, load_report
+    from .report.render import dump_json, json_safe
+
+    tolerances = _parse_tolerances(tols)
+    default = tolerances.pop("default", rel_tol if rel_tol is not None else DEFAULT_TOLERANCE)
+
+    def go():
+        try:
+            a, b = load_report(old), load_report(new)
+        except DiffInputError as exc:
+            _fail_input(exc)
+        d = diff_reports(a, b, {"__default__": default, **tolerances}, marginal / 100)
+        if output is not None:
+            output.mkdir(parents=True, exist_ok=True)
+            dump_json(json_safe(d.to_json()), output / "diff.json")
+            (output / "diff.html").write_text(diff_html(d), encoding="utf-8")
+        return d
+
+    d = _guard(go, debug)
+    click.echo(d.text())
+    if output is not None:
+        click.echo(f"diff written to {output / 'diff.json'} and {output / 'diff.html'}")
+    gate = ("status" in fail_on and d.status_changed) or ("quantity" in fail_on and bool(d.quantities))
+    sys.exit(EXIT_FAILED_REQUIREMENT if gate else EXIT_OK)
+
+
+@main.command()
+@click.argument("directory", type=click.Path(path_type=Path))
+@click.option("--case", "case", default=None, type=click.Path(dir_okay=False, exists=True, path_type=Path),
+              help="Also check that the report was produced from this case file (its SHA-256).")
+def verify(directory: Path, case: Path | None) -> None:
+    """Check a report folder against its MANIFEST.json: every file present, unmodified, none extra.
+
+    Prints one line per difference and exits with code 3 when there is any (0 when intact).
+    """
+    from .report.manifest import ManifestError, verify_folder
+
+    try:
+        problems = verify_folder(directory, case)
+    except ManifestError as exc:
+        _fail_input(exc)
+    for line in problems:
+        click.echo(f"{directory}: {line}")
+    if problems:
+        sys.exit(EXIT_FAILED_REQUIREMENT)
+    click.echo(f"{directory}: intact ({'every file matches MANIFEST.json'})")
+    sys.exit(EXIT_OK)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -111,6 +111,8 @@ def summary(ctx: Context) -> dict[str, Any]:
         "findings": findings,
     }
     out.update(extra)
+    # every input with its value and provenance, as the report's inputs table (read by `tocert diff`)
+    out["inputs"] = [dict(r) for r in case.rows]
     return out
 
 

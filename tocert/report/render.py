@@ -8,7 +8,7 @@ import json
 import math
 import os
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -107,7 +107,8 @@ def write_documents(template: str, context: dict[str, Any], directory: Path, for
         (directory / "report.pdf").write_bytes(html_to_pdf(html))
 
 
-def write_atomically(final_dir: Path, writer: Callable[[Path], None]) -> Path:
+def write_atomically(final_dir: Path, writer: Callable[[Path], None],
+                     manifest: Mapping[str, Any] | None = None) -> Path:
     """Write a folder through a temporary sibling and swap it in only when complete.
 
     A failed run leaves no partial folder and keeps the previous report. The write holds the lock
@@ -120,6 +121,9 @@ def write_atomically(final_dir: Path, writer: Callable[[Path], None]) -> Path:
     ----------
     final_dir : the folder to (re)place; its name must pass :func:`tocert.outdir.folder_name_problem`
     writer : called with the empty temporary folder, writes the report into it
+    manifest : what the folder reports on (``{"case": {"file", "sha256"}}``, ...): when given,
+        ``MANIFEST.json`` (:mod:`tocert.report.manifest`) is written into the temporary folder
+        after ``writer``, so it is swapped in with the files it lists
 
     Raises
     ------
@@ -141,6 +145,10 @@ def write_atomically(final_dir: Path, writer: Callable[[Path], None]) -> Path:
             os.umask(umask)
             tmp.chmod(0o777 & ~umask)
             writer(tmp)
+            if manifest is not None:
+                from .manifest import write_manifest
+
+                write_manifest(tmp, manifest, build_date())
             if os.path.lexists(final_dir):
                 old = parent / f".{final_dir.name}.old-{os.getpid()}"
                 remove(old)

@@ -90,6 +90,7 @@ def run_studies(path: str | Path, output: str | Path = "reports",
                 summary["studies"][name]["statistics"] = stats
         (tmp / "studies.json").write_text(json.dumps(_json_safe(summary), indent=2), encoding="utf-8")
 
-    directory = write_atomically(Path(output) / case.stem / "studies", write)
+    directory = write_atomically(Path(output) / case.stem / "studies", write,
+                                 manifest={"case": {"file": case.path.name, "sha256": case.sha256}})
     return StudiesOutcome(case, directory, counts)
 

@@ -192,11 +192,12 @@ def build_date() -> str | None:
     return _date()
 
 
-def write_atomically(folder: Path, writer: Callable[[Path], None]) -> Path:
-    """Write a folder through a temporary sibling (``tocert.report.render.write_atomically``)."""
+def write_atomically(folder: Path, writer: Callable[[Path], None], manifest: Any = None) -> Path:
+    """Write a folder through a temporary sibling, with ``MANIFEST.json`` when ``manifest`` is given
+    (``tocert.report.render.write_atomically``)."""
     from ..report.render import write_atomically as _write
 
-    return _write(folder, writer)
+    return _write(folder, writer, manifest)
 
 
 def validation_paragraph(rows: Any, titles: Any = None, link: str | None = None) -> str:

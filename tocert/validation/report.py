@@ -76,7 +76,9 @@ def write_report(results: list[ReferenceResult], output: str | Path) -> Path:
         (tmp / "validation.json").write_text(json.dumps(data, indent=2, allow_nan=False) + "\n", encoding="utf-8")
         (tmp / "index.html").write_text(adapters.render_html("validation.html.j2", **context), encoding="utf-8")
 
-    return adapters.write_atomically(Path(output) / "validation", write)
+    cases = {(Path(run.label).name, run.sha256) for res in results for run in res.runs.values() if run.sha256}
+    manifest = {"cases": [{"file": f, "sha256": sha} for f, sha in sorted(cases)]}
+    return adapters.write_atomically(Path(output) / "validation", write, manifest)
 
 
 def run_validation(output: str | Path = "reports", references: str | Path | None = None,

@@ -1,0 +1,334 @@
+"""What moved between two versions of a case report (``tocert diff OLD NEW``).
+
+Compares two report folders (or two ``summary.json`` files) of a case:
+
+* **inputs** – every input whose value, source class or source changed, was added or removed
+  (texts compared with their runs of white space made one space, as HTML shows them). They are
+  read from the ``inputs`` list of ``summary.json``; a report written before ``summary.json``
+  carried them has them only in the "Inputs and provenance" table of its
+  ``index.html``, which is read instead (:func:`inputs_from_html`);
+* **quantities** – every result quantity whose value moved beyond a relative tolerance of its kind
+  (the kind of a quantity is its SI unit: ``m``, ``m/s``, ``rad``...; :data:`DEFAULT_TOLERANCE`
+  when none is given for it), or that appeared or disappeared;
+* **requirements** – every audit row (``id [scenario]``) whose status (:func:`tocert.report.ci.row_status`:
+  passed, marginal, failed, not assessed) changed, or whose margin moved beyond the tolerance of
+  its unit relative to the larger of \\|limit\\| and \\|margin\\|.
+
+A report compared with itself gives an empty difference (:attr:`ReportDiff.empty`).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from html.parser import HTMLParser
+from pathlib import Path
+from typing import Any
+
+from .ci import MARGINAL, row_status, shown
+
+__all__ = ["DEFAULT_TOLERANCE", "DiffInputError", "LoadedReport", "ReportDiff", "diff_reports", "inputs_from_html",
+           "load_report"]
+
+#: relative tolerance of a quantity whose kind (SI unit) has no tolerance of its own: 0.01 %, a hundred
+#: times the last-digit noise of a change of numpy/scipy (tests/test_report_regression.py)
+DEFAULT_TOLERANCE = 1e-4
+
+#: absolute floor of every comparison (SI), so values at zero do not differ by round-off
+ABSOLUTE = 1e-9
+
+
+class DiffInputError(ValueError):
+    """A path that is not a case report folder or ``summary.json`` (an input error, exit code 2)."""
+
+
+@dataclass(frozen=True)
+class LoadedReport:
+    """A report's ``summary.json`` and its inputs table.
+
+    Attributes
+    ----------
+    path : the folder or file given
+    summary : the parsed ``summary.json``
+    inputs : key → {value, class, source}; ``None`` when the report records no inputs
+    inputs_from : ``"summary.json"``, ``"index.html"`` or ``None``
+    """
+
+    path: Path
+    summary: dict[str, Any]
+    inputs: dict[str, dict[str, str]] | None
+    inputs_from: str | None
+
+
+class _InputsTable(HTMLParser):
+    """Rows of the ``<table class="... inputs">`` of a case report's ``index.html``."""
+
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.rows: list[list[str]] = []
+        self._depth = 0  # > 0 inside the inputs table
+        self._row: list[str] | None = None
+        self._cell: list[str] | None = None
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        if tag == "table":
+            classes = (dict(attrs).get("class") or "").split()
+            if self._depth or "inputs" in classes:
+                self._depth += 1
+        elif self._depth and tag == "tr":
+            self._row = []
+        elif self._depth and tag == "td" and self._row is not None:
+            self._cell = []
+
+    def handle_endtag(self, tag: str) -> None:
+        if tag == "table" and self._depth:
+            self._depth -= 1
+        elif self._depth and tag == "td" and self._row is not None and self._cell is not None:
+            self._row.append(" ".join("".join(self._cell).split()))
+            self._cell = None
+        elif self._depth and tag == "tr" and self._row is not None:
+            if self._row:
+                self.rows.append(self._row)
+            self._row = None
+
+    def handle_data(self, data: str) -> None:
+        if self._cell is not None:
+            self._cell.append(data)
+
+
+def inputs_from_html(html: str) -> dict[str, dict[str, str]] | None:
+    """The inputs table (key → value, class, source) of a case report's HTML; ``None`` without one."""
+    parser = _InputsTable()
+    parser.feed(html)
+    if not parser.rows:
+        return None
+    return {r[0]: {"value": r[1], "class": r[2], "source": r[3]} for r in parser.rows if len(r) >= 4}
+
+
+def load_report(path: str | Path) -> LoadedReport:
+    """Read a case report folder or its ``summary.json`` (with the inputs, see the module docstring).
+
+    Raises
+    ------
+    DiffInputError
+        When the path is missing, or is not a case report (no ``summary.json`` with ``findings``
+        and ``quantities``).
+    """
+    path = Path(path)
+    file = path / "summary.json" if path.is_dir() else path
+    if not file.is_file():
+        raise DiffInputError(f"{path}: not found: expected a case report folder or its summary.json")
+    try:
+        summary = json.loads(file.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise DiffInputError(f"{file}: unreadable ({type(exc).__name__}): expected a tocert summary.json") from None
+    if not isinstance(summary, dict) or not {"quantities", "findings"} <= set(summary):
+        raise DiffInputError(f"{file}: no 'quantities' and 'findings': expected the summary.json of a case "
+                             "report (not a comparison or validation report)")
+    rows = summary.get("inputs")
+    if isinstance(rows, list):
+        inputs = {str(r["key"]): {k: " ".join(str(r.get(k) or "").split()) for k in ("value", "class", "source")}
+                  for r in rows if isinstance(r, dict) and "key" in r}
+        return LoadedReport(path, summary, inputs, "summary.json")
+    html = file.parent / "index.html"
+    if html.is_file():
+        found = inputs_from_html(html.read_text(encoding="utf-8"))
+        if found is not None:
+            return LoadedReport(path, summary, found, "index.html")
+    return LoadedReport(path, summary, None, None)
+
+
+@dataclass
+class ReportDiff:
+    """The differences of two case reports (lists of JSON-ready records).
+
+    Attributes
+    ----------
+    old, new : the compared paths and their case files and SHA-256
+    inputs : {key, change (changed/added/removed), old, new} (old/new: value, class, source)
+    quantities : {name, change, old, new, unit, delta, relative, tolerance}
+    requirements : {key, paragraph, requirement, change, old_status, new_status, old_margin,
+        new_margin, unit}
+    notes : what could not be compared (a report without an inputs table...)
+    """
+
+    old: dict[str, Any]
+    new: dict[str, Any]
+    inputs: list[dict[str, Any]] = field(default_factory=list)
+    quantities: list[dict[str, Any]] = field(default_factory=list)
+    requirements: list[dict[str, Any]] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def empty(self) -> bool:
+        """Whether nothing moved (notes aside)."""
+        return not (self.inputs or self.quantities or self.requirements)
+
+    @property
+    def status_changed(self) -> bool:
+        """Whether a requirement changed status, appeared or disappeared (``--fail-on status``)."""
+        return any(r["change"] != "margin" for r in self.requirements)
+
+    def to_json(self) -> dict[str, Any]:
+        """The difference as ``diff.json`` records it."""
+        return {"old": self.old, "new": self.new, "empty": self.empty, "headline": self.headline(),
+                "inputs": self.inputs, "quantities": self.quantities, "requirements": self.requirements,
+                "notes": self.notes}
+
+    def headline(self) -> str:
+        """One sentence: the changed inputs, the largest moves and the changed statuses."""
+        if self.empty:
+            return "no difference beyond the tolerances"
+        parts = []
+        for i in self.inputs[:3]:
+            parts.append(_input_words(i))
+        if len(self.inputs) > 3:
+            parts.append(f"{len(self.inputs) - 3} more inputs")
+        text = "; ".join(parts)
+        moved = sorted((q for q in self.quantities if q["change"] == "changed"),
+                       key=lambda q: -abs(q["relative"] or 0))[:3]
+        if moved:
+            text += (" moved " if text else "moved ") + ", ".join(
+                f"{q['name']} {shown(q['delta'], q['unit'], True)}" for q in moved)
+        statuses = [r for r in self.requirements if r["change"] == "status"]
+        if statuses:
+            text += (" and made " if text else "made ") + ", ".join(
+                f"{r['paragraph'] or r['key']} {r['new_status']}" for r in statuses[:4])
+        return text or f"{len(self.requirements)} margins moved"
+
+    def text(self) -> str:
+        """The difference for a terminal, one line per item."""
+        lines = [f"tocert diff {self.old['path']} → {self.new['path']}", self.headline()]
+        if self.inputs:
+            lines += ["", f"inputs ({len(self.inputs)}):"] + [f"  {_input_words(i)}" for i in self.inputs]
+        if self.quantities:
+            lines += ["", f"quantities ({len(self.quantities)}):"]
+            for q in self.quantities:
+                rel = f" ({q['relative'] * 100:+.3g} %)" if q.get("relative") is not None else ""
+                lines.append(f"  {q['name']}: {shown(q['old'], q['unit'])} → {shown(q['new'], q['unit'])}"
+                             f"{rel}" + ("" if q["change"] == "changed" else f" [{q['change']}]"))
+        if self.requirements:
+            lines += ["", f"requirements ({len(self.requirements)}):"]
+            for r in self.requirements:
+                lines.append(f"  {r['key']} {r['paragraph']}: {r['old_status'] or '—'} → {r['new_status'] or '—'}, "
+                             f"margin {shown(r['old_margin'], r['unit'], True)} → "
+                             f"{shown(r['new_margin'], r['unit'], True)}")
+        if self.notes:
+            lines += [""] + [f"note: {n}" for n in self.notes]
+        return "\n".join(lines)
+
+
+def _input_words(i: Mapping[str, Any]) -> str:
+    old, new = i.get("old") or {}, i.get("new") or {}
+    if i["change"] == "added":
+        return f"{i['key']} added: {new.get('value')} ({new.get('class') or 'no class'})"
+    if i["change"] == "removed":
+        return f"{i['key']} removed (was {old.get('value')})"
+    text = f"{i['key']} {old.get('value')} → {new.get('value')}"
+    if old.get("class") != new.get("class"):
+        text += f" (class {old.get('class') or '—'} → {new.get('class') or '—'})"
+    elif new.get("class"):
+        text += f" ({new.get('class')})"
+    if old.get("source") != new.get("source"):
+        text += f"; source {old.get('source') or '—'} → {new.get('source') or '—'}"
+    return text
+
+
+def _finite(v: Any) -> float | None:
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else None
+
+
+def _key(f: Mapping[str, Any]) -> str:
+    return f"{f.get('id', '')} [{f.get('scenario', '')}]"
+
+
+def diff_reports(old: LoadedReport, new: LoadedReport, tolerances: Mapping[str, float] | None = None,
+                 marginal: float = MARGINAL) -> ReportDiff:
+    """The differences of two case reports.
+
+    Parameters
+    ----------
+    old, new : the reports (:func:`load_report`); ``old`` is the reference of every change
+    tolerances : relative tolerance per quantity kind (SI unit, ``""`` or ``"-"`` for ratios);
+        ``"__default__"`` for the others (:data:`DEFAULT_TOLERANCE` when not given)
+    marginal : as for :func:`tocert.report.ci.row_status`
+    """
+    tol = dict(tolerances or {})
+    default = tol.pop("__default__", DEFAULT_TOLERANCE)
+
+    def rel_tol(unit: str) -> float:
+        return tol.get(unit, tol.get("-" if unit == "" else unit, default))
+
+    def ident(r: LoadedReport) -> dict[str, Any]:
+        case = r.summary.get("case") or {}
+        return {"path": str(r.path), "file": case.get("file"), "sha256": case.get("sha256"),
+                "tocert_version": r.summary.get("tocert_version")}
+
+    d = ReportDiff(ident(old), ident(new))
+    if d.old["file"] != d.new["file"]:
+        d.notes.append(f"different case files: {d.old['file']} and {d.new['file']}")
+    # inputs
+    if old.inputs is None or new.inputs is None:
+        which = " and ".join(str(r.path) for r in (old, new) if r.inputs is None)
+        d.notes.append(f"inputs not compared: {which} records no inputs table (summary.json 'inputs' or index.html)")
+    else:
+        for key in list(old.inputs) + [k for k in new.inputs if k not in old.inputs]:
+            a, b = old.inputs.get(key), new.inputs.get(key)
+            if a != b:
+                change = "added" if a is None else "removed" if b is None else "changed"
+                d.inputs.append({"key": key, "change": change, "old": a, "new": b})
+    # quantities
+    qa, qb = old.summary.get("quantities") or {}, new.summary.get("quantities") or {}
+    for name in list(qa) + [n for n in qb if n not in qa]:
+        a, b = qa.get(name), qb.get(name)
+        unit = str((b or a or {}).get("unit") or "")
+        va, vb = (_finite(x.get("value")) if x else None for x in (a, b))
+        rec = {"name": name, "old": va, "new": vb, "unit": unit, "delta": None, "relative": None,
+               "tolerance": rel_tol(unit)}
+        if a is None or b is None:
+            d.quantities.append({**rec, "change": "added" if a is None else "removed"})
+        elif a.get("unit") != b.get("unit"):
+            d.quantities.append({**rec, "change": f"unit {a.get('unit')} → {b.get('unit')}"})
+        elif va is None or vb is None:
+            if (va is None) != (vb is None):
+                d.quantities.append({**rec, "change": "changed"})
+        elif not math.isclose(va, vb, rel_tol=rel_tol(unit), abs_tol=ABSOLUTE):
+            d.quantities.append({**rec, "change": "changed", "delta": vb - va,
+                                 "relative": (vb - va) / abs(va) if va else None})
+    # requirements (audit rows, plausibility included)
+    fa = {_key(f): f for f in old.summary.get("findings") or []}
+    fb = {_key(f): f for f in new.summary.get("findings") or []}
+    for key in list(fa) + [k for k in fb if k not in fa]:
+        a, b = fa.get(key), fb.get(key)
+        ref = b or a or {}
+        unit = str(ref.get("unit") or "")
+        sa = row_status(a, marginal) if a else None
+        sb = row_status(b, marginal) if b else None
+        ma, mb = (_finite(x.get("margin")) if x else None for x in (a, b))
+        if a is None or b is None:
+            change = "added" if a is None else "removed"
+        elif sa != sb:
+            change = "status"
+        elif (ma is None) != (mb is None):
+            change = "margin"
+        elif ma is not None and mb is not None:
+            scale = max(abs(_finite(ref.get("limit")) or 0.0), abs(ma), abs(mb))
+            if abs(mb - ma) <= rel_tol(unit) * scale + ABSOLUTE:
+                continue
+            change = "margin"
+        else:
+            continue
+        d.requirements.append({"key": key, "id": ref.get("id"), "paragraph": ref.get("paragraph") or "",
+                               "requirement": ref.get("requirement") or "", "kind": ref.get("kind") or "requirement",
+                               "change": change, "old_status": sa, "new_status": sb, "old_margin": ma,
+                               "new_margin": mb, "unit": unit})
+    return d
+
+
+def diff_html(d: ReportDiff) -> str:
+    """A standalone HTML page holding one ``<section id="diff">`` of the difference (``templates/diff.html.j2``)."""
+    from .render import render_html
+
+    return render_html("diff.html.j2", d=d.to_json(), shown=shown)
