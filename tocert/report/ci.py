@@ -67,7 +67,7 @@ def shown(value: float | None, unit: str, difference: bool = False) -> str:
     to, factor = _SHOWN.get(unit, (unit, 1.0))
     v = float(value) * factor
     text = f"{v:+.4g}" if difference else f"{v:.5g}"
-    return f"{text} {to}".strip() if to not in ("", "-") else text
+    return f"{text} {to}" if to not in ("", "-", "1") else text
 
 
 def _name(f: Mapping[str, Any]) -> str:

@@ -27,7 +27,7 @@ from html.parser import HTMLParser
 from pathlib import Path
 from typing import Any
 
-from .ci import MARGINAL, row_status, shown
+from .ci import HEADLINE, MARGINAL, row_status, shown
 
 __all__ = ["DEFAULT_TOLERANCE", "DiffInputError", "LoadedReport", "ReportDiff", "diff_reports", "inputs_from_html",
            "load_report"]
@@ -187,15 +187,22 @@ class ReportDiff:
         if len(self.inputs) > 3:
             parts.append(f"{len(self.inputs) - 3} more inputs")
         text = "; ".join(parts)
-        moved = sorted((q for q in self.quantities if q["change"] == "changed"),
-                       key=lambda q: -abs(q["relative"] or 0))[:3]
+        def rank(q: Mapping[str, Any]) -> tuple[int, float]:
+            name = q["name"]
+            return (HEADLINE.index(name) if name in HEADLINE else len(HEADLINE), -abs(q["relative"] or 0))
+
+        moved = sorted((q for q in self.quantities if q["change"] == "changed" and q["delta"] is not None),
+                       key=rank)[:3]
         if moved:
             text += (" moved " if text else "moved ") + ", ".join(
                 f"{q['name']} {shown(q['delta'], q['unit'], True)}" for q in moved)
-        statuses = [r for r in self.requirements if r["change"] == "status"]
+        statuses = sorted((r for r in self.requirements if r["change"] == "status"),
+                          key=lambda r: r["kind"] != "requirement")
         if statuses:
             text += (" and made " if text else "made ") + ", ".join(
-                f"{r['paragraph'] or r['key']} {r['new_status']}" for r in statuses[:4])
+                f"{_row_name(r)} {r['new_status']}" for r in statuses[:4])
+            if len(statuses) > 4:
+                text += f" ({len(statuses) - 4} more)"
         return text or f"{len(self.requirements)} margins moved"
 
     def text(self) -> str:
@@ -218,6 +225,12 @@ class ReportDiff:
         if self.notes:
             lines += [""] + [f"note: {n}" for n in self.notes]
         return "\n".join(lines)
+
+
+def _row_name(r: Mapping[str, Any]) -> str:
+    """A requirement by its paragraph, a physics or plausibility check by its id."""
+    paragraph = r.get("paragraph") or ""
+    return paragraph if paragraph and paragraph not in ("physics", "plausibility") else str(r.get("id") or r["key"])
 
 
 def _input_words(i: Mapping[str, Any]) -> str:
