@@ -119,7 +119,7 @@ def test_same_case_gives_same_bytes(tmp_path, monkeypatch):
     first = run_case(case, tmp_path / "first", ("html", "pdf"), use_cache=False).directory
     again = run_case(case, tmp_path / "again", ("html", "pdf"), use_cache=False).directory
     assert b"/URI (../validation/index.html)" in _pdf_text_objects((first / "report.pdf").read_bytes())
-    for name in ("index.html", "summary.json", "report.pdf", "data/AEO.csv", "data/bfl_curves.csv"):
+    for name in ("index.html", "summary.json", "report.pdf", "data/AEO.csv", "data/bfl_curves.csv", "MANIFEST.json"):
         assert (first / name).read_bytes() == (again / name).read_bytes(), name
 
 
@@ -132,6 +132,7 @@ def test_source_date_epoch_dates_the_report_and_the_pdf(tmp_path, monkeypatch):
     d = run_case(case, tmp_path / "out", ("html", "pdf")).directory
     html = (d / "index.html").read_text()
     assert "2023-11-14T22:13:20Z" in html
+    assert json.loads((d / "MANIFEST.json").read_text())["build_date"] == "2023-11-14T22:13:20Z"
     assert b"/CreationDate (D:20231114221320" in _pdf_text_objects((d / "report.pdf").read_bytes())
 
 

@@ -89,11 +89,19 @@ def _version(name: str) -> str | None:
 
 
 def _files(directory: Path) -> Iterator[tuple[str, Path]]:
-    """Every file below ``directory`` but the manifest, as (POSIX relative path, path), sorted."""
+    """Every file below ``directory`` but the manifest, as (POSIX relative path, path), sorted.
+
+    A sub-folder with a manifest of its own (``<case>/studies/`` of ``tocert sweep``) is a bundle of
+    its own: its files are not listed.
+    """
+    nested = [p.parent for p in directory.rglob(MANIFEST) if p.parent != directory]
     for path in sorted(directory.rglob("*")):
         rel = path.relative_to(directory).as_posix()
-        if rel != MANIFEST and (path.is_file() or path.is_symlink()):
-            yield rel, path
+        if rel == MANIFEST or not (path.is_file() or path.is_symlink()):
+            continue
+        if any(n in path.parents for n in nested):
+            continue
+        yield rel, path
 
 
 def build_manifest(directory: Path, subject: Mapping[str, Any], build_date: str | None = None) -> dict[str, Any]:
@@ -138,7 +146,8 @@ def verify_folder(directory: Path, case: Path | None = None) -> list[str]:
     """The differences between a report folder and its manifest, one line each (empty: intact).
 
     Lines start with ``modified:``, ``missing:`` or ``extra:`` (a file not in the manifest), or
-    ``case:`` when ``case`` is given and its SHA-256 is not the one the manifest records.
+    ``case:`` when ``case`` is given and its SHA-256 is not the one the manifest records. A
+    sub-folder with its own manifest is not checked here (verify it on its own).
 
     Raises
     ------
