@@ -42,9 +42,16 @@ def _files(d: Path) -> dict[str, bytes]:
 
 
 def _assert_same_bytes(fresh: Path, cached: Path, ignore: tuple[str, ...] = ()) -> None:
+    """The same files with the same bytes; ``ignore``: files only ``fresh`` has (the manifests are then
+    compared without their entries)."""
     a, b = _files(fresh), _files(cached)
     for name in ignore:
         a.pop(name, None)
+    if ignore and "MANIFEST.json" in a and "MANIFEST.json" in b:
+        ma, mb = (json.loads(m.pop("MANIFEST.json")) for m in (a, b))
+        for name in ignore:
+            ma["files"].pop(name, None)
+        assert ma == mb
     assert sorted(a) == sorted(b)
     assert [n for n in a if a[n] != b[n]] == []
 
