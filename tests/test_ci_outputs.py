@@ -142,8 +142,10 @@ def test_diff_of_a_report_with_itself_is_empty(runs):
 
 def test_diff_of_a_changed_cl_max(runs):
     out = runs["root"] / "diff"
+    # only plausibility rows change status (VR follows VMU, eq of 25.107(e)): no gate on them
     res = _invoke(["diff", runs["old"], runs["new"], "-o", out, "--fail-on", "status"])
-    assert res.exit_code == 3, res.output  # a requirement changed status
+    assert res.exit_code == 0, res.output
+    assert _invoke(["diff", runs["old"], runs["new"], "--fail-on", "quantity"]).exit_code == 3
     d = json.loads((out / "diff.json").read_text(encoding="utf-8"))
     assert [i["key"] for i in d["inputs"]] == ["aircraft.aerodynamics.CL_max"]
     assert (d["inputs"][0]["old"]["value"], d["inputs"][0]["new"]["value"]) == ("2.3", "2.0")
@@ -162,6 +164,21 @@ def test_diff_of_a_changed_cl_max(runs):
     assert "physics.vr_above_vmu [AEO]" in {r["key"] for r in changed}
     html = (out / "diff.html").read_text(encoding="utf-8")
     assert 'id="diff"' in html and "aircraft.aerodynamics.CL_max" in html and "V_S1g" in html
+
+
+def test_diff_gates_on_a_requirement_status(runs):
+    """A requirement row that fails in the new summary: a status change, --fail-on status exits 3."""
+    new = _summary(runs["old"])
+    row = next(f for f in new["findings"] if f["kind"] == "requirement" and f["limit"] is not None)
+    row.update(value=row["limit"] - 1.0, margin=-1.0, passed=False)  # a lower bound missed by 1 SI unit
+    path = runs["root"] / "failing" / "summary.json"
+    path.parent.mkdir(exist_ok=True)
+    path.write_text(json.dumps(new), encoding="utf-8")
+    d = diff_reports(load_report(runs["old"]), load_report(path))
+    assert [(r["key"], r["old_status"], r["new_status"]) for r in d.requirements] == [
+        (f"{row['id']} [{row['scenario']}]", "passed", "failed")]
+    assert d.status_changed and not d.quantities and not d.inputs
+    assert _invoke(["diff", runs["old"], path, "--fail-on", "status"]).exit_code == 3
 
 
 def test_diff_reads_the_inputs_of_an_older_report_from_its_html(runs, tmp_path):

@@ -400,7 +400,8 @@ def _parse_tolerances(items: tuple[str, ...]) -> dict[str, float]:
 @click.option("--marginal", default=2.0, show_default=True, type=click.FloatRange(min=0, max=100),
               help="A met requirement with a margin below this percentage of its limit is marginal.")
 @click.option("--fail-on", "fail_on", multiple=True, type=click.Choice(["status", "quantity"]),
-              help="Exit with code 3 when a requirement changed status (status) or a quantity moved (quantity).")
+              help="Exit with code 3 when a requirement (not a plausibility row) changed status, appeared or "
+                   "disappeared (status), or a quantity moved (quantity); repeatable.")
 @debug_option
 def diff(old: Path, new: Path, output: Path | None, rel_tol: float | None, tols: tuple[str, ...], marginal: float,
          fail_on: tuple[str, ...], debug: bool) -> None:

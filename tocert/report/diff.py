@@ -168,8 +168,9 @@ class ReportDiff:
 
     @property
     def status_changed(self) -> bool:
-        """Whether a requirement changed status, appeared or disappeared (``--fail-on status``)."""
-        return any(r["change"] != "margin" for r in self.requirements)
+        """Whether a requirement changed status, appeared or disappeared (``--fail-on status``);
+        plausibility rows are shown but do not count (they do not fail certification)."""
+        return any(r["change"] != "margin" and r["kind"] == "requirement" for r in self.requirements)
 
     def to_json(self) -> dict[str, Any]:
         """The difference as ``diff.json`` records it."""
