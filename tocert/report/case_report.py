@@ -111,6 +111,8 @@ def summary(ctx: Context) -> dict[str, Any]:
         "findings": findings,
     }
     out.update(extra)
+    # every input with its value and provenance, as the report's inputs table (read by `tocert diff`)
+    out["inputs"] = [dict(r) for r in case.rows]
     # the sentences read off each study table (tocert.studies.conclusions), by table name
     conclusions = {name: list(frame.attrs["conclusions"]) for r in ctx.results.values()
                    for name, frame in r.tables.items() if frame.attrs.get("conclusions")}
