@@ -19,7 +19,6 @@ import numpy as np
 
 from ..airplane.aero import AeroModel, AnalyticAero, oswald_to_k
 from ..airplane.avl_geometry import Geometry
-from ..airplane.cg import shift_cg
 from ..airplane.engines import Engines
 from ..airplane.geometry import GearGeometry
 from ..airplane.model import Airplane, Environment, stall_speed_tas
@@ -163,8 +162,12 @@ def build_airplane(case: Case, aero: AeroModel | None = None) -> Airplane:
     airplane = Airplane(name=a.name, mass=to_si(a.mass), reference_area=to_si(a.reference_area), span=to_si(a.span),
                         chord=to_si(a.mean_aerodynamic_chord), pitch_inertia=to_si(a.pitch_inertia), gear=gear,
                         engines=engines, aero=aero if aero is not None else build_aero(case))
+    if a.cg_shift is None:
+        return airplane
+    from ..airplane.cg import shift_cg  # (the maps' module, not loaded by tocert validate)
+
     # the gear arms and moment coefficients (or the AVL geometry) refer to the reference CG
-    return airplane if a.cg_shift is None else shift_cg(airplane, to_si(a.cg_shift))
+    return shift_cg(airplane, to_si(a.cg_shift))
 
 
 def elevator_law(el: Elevator) -> ElevatorLaw:
