@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/tocert-case.schema.json
 # Airbus A320-200 (CFM56-5B4), take-off at 77 t from a sea-level dry runway, ISA.
 # Sources are cited by key per value (entries of docs/references.md), with a provenance class:
 #   published = read in the primary source; secondary = open model/data file ([OpenAP], [JSBSim-A320],

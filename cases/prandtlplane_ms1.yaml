@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/tocert-case.schema.json
 # PARSIFAL-MS1 PrandtlPlane (box wing, ~300 seats), take-off at the estimated MTOW, sea level ISA, dry.
 # IMPORTANT: no published data of the MS1 could be had: the project description [PARSIFAL] gives only the
 # design context (span, seats, range) and the data tables of the reference thesis [Bianchi-MSc] were not

@@ -272,13 +272,27 @@ def validate(cases: tuple[Path, ...], allow_outside_files: bool, debug: bool) ->
 
 
 @main.command()
-def schema() -> None:
-    """Print the JSON Schema of case files."""
-    import json
+@click.option("--output", "-o", default=None, type=click.Path(dir_okay=False, path_type=Path),
+              help="Write the schema to this file (UTF-8) instead of printing it.")
+def schema(output: Path | None) -> None:
+    """Print the JSON Schema of case files: every key, with its meaning, unit, range, default and an example.
 
-    from .case.schema import CaseModel
+    Editors with the YAML language server complete and check a case file whose first line is
+    ``# yaml-language-server: $schema=<path of the schema file>`` (the shipped cases point to
+    docs/tocert-case.schema.json, written by ``tocert schema -o docs/tocert-case.schema.json``).
+    """
+    from .case.schema import schema_text
 
-    click.echo(json.dumps(CaseModel.model_json_schema(), indent=2))
+    text = schema_text()
+    if output is None:
+        click.echo(text, nl=False)
+        return
+    try:
+        output.write_text(text, encoding="utf-8")
+    except OSError as exc:
+        click.echo(f"error: --output {str(output)!r}: cannot write the schema ({exc.strerror or exc})", err=True)
+        sys.exit(EXIT_INPUT)
+    click.echo(f"schema written to {output}")
 
 
 @main.command()

@@ -10,6 +10,7 @@ carry ``1/rad`` or ``1/deg``.
 from __future__ import annotations
 
 import functools
+import json
 import math
 from dataclasses import dataclass
 from typing import Annotated, Any, Literal
@@ -41,6 +42,11 @@ from ..units import (
     parse_temperature,
     shorten,
 )
+
+#: key of the JSON schema of a physical type holding its kind and range ("mass with unit (kg, t,
+#: lb); between 100 kg and 2000 t"); :func:`case_json_schema` merges it into each property's
+#: description and removes it
+KIND_KEY = "x-tocert-kind"
 
 
 @dataclass(frozen=True)
@@ -107,7 +113,7 @@ class QuantitySpec:
         base = self.description or ("angle with unit (deg, rad)" if self.dimension == "angle"
                                     else f"{self.dimension} with unit")
         note = f"; {self.range_text()}" if self.lo or self.hi else ""
-        return {"type": "string", "description": base + note, "examples": [self.example]}
+        return {"type": "string", "description": base + note, "examples": [self.example], KIND_KEY: base + note}
 
 
 @functools.cache
@@ -195,10 +201,14 @@ NonNegativeAngularRate = Annotated[Q, QuantitySpec("1 / [time]", "1.5 deg/s", no
                                                    description="pitch-rate increment ≥ 0 with unit (deg/s)")]
 PerAngle = Annotated[Q, BeforeValidator(_per_angle),
                      WithJsonSchema({"type": "string", "description": "derivative per angle (1/rad, 1/deg)",
-                                     "examples": ["5.2 1/rad"]})]
+                                     "examples": ["5.2 1/rad"],
+                                     KIND_KEY: "derivative per angle with unit (1/rad, 1/deg); between -1000 1/rad"
+                                               " and 1000 1/rad"})]
 Temperature = Annotated[tuple, BeforeValidator(_temperature),
                         WithJsonSchema({"type": "string", "description": "'ISA', 'ISA+15 K' or a temperature",
-                                        "examples": ["ISA+15 K", "30 degC"]})]
+                                        "examples": ["ISA+15 K", "30 degC"],
+                                        KIND_KEY: "'ISA', an ISA offset ('ISA+15 K') or a temperature with unit"
+                                                  " (degC, K, degF)"})]
 PositiveFloat = Annotated[float, Field(gt=0)]
 NonNegativeFloat = Annotated[float, Field(ge=0)]
 #: a dimensionless aerodynamic coefficient (finite; generous bound)
@@ -209,41 +219,42 @@ class Strict(BaseModel):
     """Base of all case models: unknown keys are errors, models are immutable."""
 
     model_config = ConfigDict(extra="forbid", arbitrary_types_allowed=True, frozen=True, validate_default=True,
-                              allow_inf_nan=False)
+                              allow_inf_nan=False, use_attribute_docstrings=True)
 
 
 class Gear(Strict):
     """Main- and nose-gear geometry relative to the CG (thesis fig 2.4, eqs 2.10-2.14)."""
 
-    #: hc: height of the CG above the main-gear contact line, airplane static on the runway
     cg_height: LayoutLength
-    #: dc: horizontal distance of the main-gear contact point aft of the CG (θ = 0)
+    """hc: height of the CG above the main-gear contact line, airplane static on the runway"""
     main_gear_aft_of_cg: MainGearArm
-    #: horizontal distance of the nose-gear contact point ahead of the CG (θ = 0)
+    """dc: horizontal distance of the main-gear contact point aft of the CG (θ = 0)"""
     nose_gear_ahead_of_cg: LayoutLength
-    #: pitch attitude at which the rear fuselage touches the runway, gear on the ground
+    """horizontal distance of the nose-gear contact point ahead of the CG (θ = 0)"""
     tail_strike_pitch: PositiveAngle
-    #: horizontal distance of the tail-strike point aft of the main-gear contact (θ = 0)
+    """pitch attitude at which the rear fuselage touches the runway, gear on the ground"""
     tail_point_aft_of_main_gear: LayoutLength
-    #: stroke of the main-gear strut from static (compressed) to fully extended (unloaded); used by
-    #: the tail-clearance analysis only (the dynamics keep a rigid gear, eqs 2.13-2.14)
+    """horizontal distance of the tail-strike point aft of the main-gear contact (θ = 0)"""
     main_gear_strut_extension: NonNegativeLength | None = None
+    """stroke of the main-gear strut from static (compressed) to fully extended (unloaded); used by the
+    tail-clearance analysis only (the dynamics keep a rigid gear, eqs 2.13-2.14)
+    """
 
 
 class ContourPoint(Strict):
     """One point (ξ, ζ) of the fuselage lower contour in body axes, airplane static (θ = 0)."""
 
-    #: ξ: distance aft of the main-gear contact point
     aft_of_main_gear: PositiveLength
-    #: ζ: height above the main-gear contact line (gear compressed)
+    """ξ: distance aft of the main-gear contact point"""
     above_gear_contact: Length
+    """ζ: height above the main-gear contact line (gear compressed)"""
 
 
 class Fuselage(Strict):
     """Rear-fuselage geometry for the tail-clearance analysis (thesis ch. 7)."""
 
-    #: lower contour behind the main gear, points ordered from front to rear, linear in between
     lower_contour: list[ContourPoint] = Field(min_length=1)
+    """lower contour behind the main gear, points ordered from front to rear, linear in between"""
 
     @field_validator("lower_contour")
     @classmethod
@@ -260,37 +271,54 @@ class Engines(Strict):
     """Propulsion: number of engines, take-off rating and thrust model."""
 
     count: Annotated[int, Field(ge=1, le=8)]
-    #: sea-level static take-off thrust of ONE engine
+    """number of engines, 1 to 8 (2 for the A320)"""
     static_thrust: Force
+    """sea-level static take-off thrust of ONE engine, e.g. '117.9 kN'"""
     bypass_ratio: Annotated[float, Field(ge=0, le=30)]
-    #: ``constant`` (static thrust), ``mean`` (thesis eq 2.8), ``lapse`` (Bartel & Young speed lapse × σ^n)
+    """bypass ratio of the engines (speed lapse of the 'lapse' and 'mean' thrust models), e.g. 5.9"""
     thrust_model: Literal["constant", "mean", "lapse"] = "lapse"
-    #: n in the altitude lapse T ∝ (ρ/ρ0)^n of the ``lapse`` model
+    """``constant`` (static thrust), ``mean`` (thesis eq 2.8), ``lapse`` (Bartel & Young speed lapse × σ^n)"""
     altitude_exponent: Annotated[float, Field(ge=0, le=2)] = 0.7
-    #: gas-generator function G0 of the speed lapse; default Bartel & Young's 0.0606 BPR + 0.6337
+    """n in the altitude lapse T ∝ (ρ/ρ0)^n of the ``lapse`` model"""
     gas_generator_function: Annotated[float, Field(gt=0.3, lt=2.0)] | None = None
-    #: distance of the thrust line below the CG (nose-up moment T·z)
+    """gas-generator function G0 of the speed lapse; default Bartel & Young's 0.0606 BPR + 0.6337"""
     thrust_line_below_cg: Length = "0 m"  # type: ignore[assignment]
+    """distance of the thrust line below the CG (nose-up moment T·z)"""
 
 
 class AnalyticAerodynamics(Strict):
     """Linear lift, parabolic polar; ground effect on the induced drag only (thesis eqs 2.6, 4.1-4.2)."""
 
     model: Literal["analytic"]
+    """selects the analytic model (the other choice is 'avl')"""
     CL0: Annotated[float, Field(ge=-5, le=5)]
+    """lift coefficient at zero angle of attack, take-off flaps (eq 2.6 [Bianchi-MSc]), e.g. 0.6"""
     CL_alpha: PerAngle
+    """lift-curve slope dCL/dα, e.g. '5.2 1/rad'"""
     CM0: Annotated[float, Field(ge=-5, le=5)] = 0.0
+    """pitching-moment coefficient at zero angle of attack, about the CG on c̄"""
     CM_alpha: PerAngle = "0 1/rad"  # type: ignore[assignment]
+    """pitching-moment slope dCM/dα (negative: statically stable)"""
     CL_de: PerAngle = "0 1/rad"  # type: ignore[assignment]
+    """lift per elevator deflection dCL/dδe (δe positive nose-up)"""
     CM_de: PerAngle = "0 1/rad"  # type: ignore[assignment]
+    """pitching moment per elevator deflection dCM/dδe (positive: nose-up command gives nose-up moment)"""
     CL_q: Coefficient = 0.0
+    """lift per non-dimensional pitch rate q c̄/(2V) [-]"""
     CM_q: Coefficient = 0.0
+    """pitch damping: moment per non-dimensional pitch rate q c̄/(2V) [-], negative"""
     CD0: Annotated[float, Field(ge=0, le=1)]
+    """zero-lift (parasite) drag coefficient of the take-off configuration, gear down, e.g. 0.04"""
     oswald_e: Annotated[float, Field(gt=0, le=3)]
+    """Oswald efficiency e of the induced drag CL²/(π AR e) (eq 2.6 [Bianchi-MSc]), e.g. 0.8"""
     CL_max: Annotated[float, Field(gt=0, le=10)]
+    """maximum lift coefficient of the take-off configuration; sets VS1g and the FAR 25.107 speeds, e.g. 2.3"""
     ground_effect: Literal["none", "wieselsberger", "raymer"] = "none"
-    #: height of the wing (quarter-chord of the mean chord) above the runway, airplane static
+    """ground effect on the induced drag: 'none', 'wieselsberger' or 'raymer' (eqs 4.1-4.2 [Bianchi-MSc]); needs
+    wing_height
+    """
     wing_height: NonNegativeLength | None = None
+    """height of the wing (quarter-chord of the mean chord) above the runway, airplane static"""
 
     @model_validator(mode="after")
     def _wing_height_for_ground_effect(self) -> AnalyticAerodynamics:
@@ -303,19 +331,25 @@ class AVLAerodynamics(Strict):
     """Ground-effect maps over (h, θ) computed with AVL (optvl), thesis ch. 4-5."""
 
     model: Literal["avl"]
-    #: geometry file, relative to the case file
+    """selects the AVL ground-effect maps (the other choice is 'analytic')"""
     geometry: str
-    #: CG heights of the map grid
+    """geometry file, relative to the case file"""
     heights: list[PositiveLength] = Field(min_length=2, max_length=200)
-    #: pitch attitudes of the map grid
+    """CG heights of the map grid"""
     pitch: list[Angle] = Field(min_length=2, max_length=200)
+    """pitch attitudes of the map grid"""
     CD0: Annotated[float, Field(ge=0, le=1)]
+    """zero-lift (parasite) drag coefficient on the reference area; AVL has no viscous drag, e.g. 0.035"""
     CL_max: Annotated[float, Field(gt=0, le=10)]
+    """maximum lift coefficient of the take-off configuration (AVL has no stall); sets VS1g and the FAR 25.107
+    speeds, e.g. 2.3
+    """
     ground_effect: bool = True
-    #: deflection of the (front) flaps; default the geometry file's
+    """true: maps in ground effect (image airplane, thesis ch. 4); false: free-air maps at every height"""
     flap_deflection: Angle | None = None
-    #: deflection ratio of the rear over the front flaps (thesis §5.7); default the geometry file's
+    """deflection of the (front) flaps; default the geometry file's"""
     flap_ratio: Annotated[float, Field(ge=-10, le=10)] | None = None
+    """deflection ratio of the rear over the front flaps (thesis §5.7); default the geometry file's"""
 
 
 Aerodynamics = Annotated[AnalyticAerodynamics | AVLAerodynamics, Field(discriminator="model")]
@@ -325,100 +359,118 @@ class Aircraft(Strict):
     """The airplane: mass, geometry, inertia, engines, aerodynamics."""
 
     name: str
+    """name of the airplane, e.g. 'Airbus A320-200'; validation rows are matched by it"""
     mass: Mass
+    """take-off mass (weight W = m g), e.g. '78 t'"""
     reference_area: Area
+    """wing reference area S of every aerodynamic coefficient, e.g. '122.6 m^2'"""
     span: Span
+    """reference span b (aspect ratio b²/S of the induced drag, ground-effect height ratio), e.g. '34.1 m'"""
     mean_aerodynamic_chord: LayoutLength
+    """mean aerodynamic chord c̄ of the pitching-moment coefficients, e.g. '4.19 m'"""
     pitch_inertia: Inertia
+    """pitch moment of inertia I_yy about the CG (eq 2.17 [Bianchi-MSc]), e.g. '3.9e6 kg*m^2'"""
     gear: Gear
+    """main- and nose-gear geometry relative to the CG"""
     engines: Engines
+    """propulsion: engine count, take-off thrust and thrust model"""
     aerodynamics: Aerodynamics
-    #: rear-fuselage lower contour (tail-clearance analysis); optional
+    """aerodynamic model: 'analytic' (linear lift, parabolic polar) or 'avl' (AVL ground-effect maps), chosen by the
+    key 'model'
+    """
     fuselage: Fuselage | None = None
-    #: VMCG and VMCA (FAR 25.149): flight-test data, inputs of the V1 and speed checks; optional
+    """rear-fuselage lower contour (tail-clearance analysis); optional"""
     minimum_control_speeds: MinimumControlSpeeds | None = None
-    #: wheel brakes and tyres (FAR 25.109(c) wet braking)
+    """VMCG and VMCA (FAR 25.149): flight-test data, inputs of the V1 and speed checks; optional"""
     brakes: Brakes = Field(default_factory=lambda: Brakes())  # noqa: PLW0108 (Brakes is defined below)
+    """wheel brakes and tyres (FAR 25.109(c) wet braking)"""
 
 
 class MinimumControlSpeeds(Strict):
     """Minimum control speeds, calibrated airspeeds (FAR 25.149(b)-(e)); input data, not simulated."""
 
-    #: VMCG, FAR 25.149(e): on the ground, rudder only; VEF ≥ VMCG (FAR 25.107(a)(1))
     ground: PositiveSpeed
-    #: VMCA (VMC), FAR 25.149(b)-(c): in the air; VR ≥ 1.05 VMC, V2 ≥ 1.10 VMC, VMC ≤ 1.13 VSR
+    """VMCG, FAR 25.149(e): on the ground, rudder only; VEF ≥ VMCG (FAR 25.107(a)(1))"""
     air: PositiveSpeed
+    """VMCA (VMC), FAR 25.149(b)-(c): in the air; VR ≥ 1.05 VMC, V2 ≥ 1.10 VMC, VMC ≤ 1.13 VSR"""
 
 
 class Brakes(Strict):
     """Wheel brakes, tyres and anti-skid (FAR 25.109(b)-(c))."""
 
-    #: maximum airplane operating tyre pressure of FAR 25.109(c)(1); required for the FAR wet curve
     tyre_pressure: Pressure | None = None
-    #: anti-skid type, FAR 25.109(c)(2): efficiency 0.30 / 0.50 / 0.80
+    """maximum airplane operating tyre pressure of FAR 25.109(c)(1); required for the FAR wet curve"""
     antiskid: Literal["on_off", "quasi_modulating", "fully_modulating"] = "fully_modulating"
-    #: demonstrated anti-skid efficiency (FAR 25.109(c)(2) "unless a specific efficiency is
-    #: determined"), overriding the type's value
+    """anti-skid type, FAR 25.109(c)(2): efficiency 0.30 / 0.50 / 0.80"""
     antiskid_efficiency: Annotated[float, Field(gt=0, le=1)] | None = None
-    #: nose-wheel brakes: braking on all wheels (textbook problems); default main wheels only
+    """demonstrated anti-skid efficiency (FAR 25.109(c)(2) "unless a specific efficiency is determined"), overriding
+    the type's value
+    """
     nose_wheel_braking: bool = False
+    """nose-wheel brakes: braking on all wheels (textbook problems); default main wheels only"""
 
 
 class RunwayCondition(Strict):
     rolling_friction: Annotated[float, Field(ge=0, lt=1)]
+    """rolling (brakes-off) friction coefficient μ of the condition, e.g. 0.02"""
     braking_friction: Annotated[float, Field(ge=0, lt=1.5)]
+    """braking friction coefficient μ_B of the condition (FAR 25.109), e.g. 0.4"""
 
 
 class Runway(Strict):
     """Runway and ambient conditions."""
 
-    #: pressure altitude of the runway
     elevation: Elevation = "0 ft"  # type: ignore[assignment]
+    """pressure altitude of the runway"""
     temperature: Temperature = "ISA"  # type: ignore[assignment]
-    #: fixed air density, overriding elevation and temperature (textbook problems)
+    """outside air temperature at the runway: 'ISA', an ISA offset ('ISA+15 K') or a temperature ('30 degC')"""
     density: Density | None = None
-    #: runway slope, positive uphill in the take-off direction ("0.5 %")
+    """fixed air density, overriding elevation and temperature (textbook problems)"""
     slope: Ratio = "0 %"  # type: ignore[assignment]
-    #: headwind component (negative: tailwind)
+    """runway slope, positive uphill in the take-off direction ("0.5 %")"""
     headwind: Headwind = "0 kt"  # type: ignore[assignment]
-    #: named condition of ``tocert/data/runway_conditions.csv`` or of ``conditions``
+    """headwind component (negative: tailwind)"""
     condition: Annotated[str, Field(max_length=100)] = "dry"
-    #: override of the rolling (brakes-off) friction coefficient of the condition
+    """named condition of ``tocert/data/runway_conditions.csv`` or of ``conditions``"""
     rolling_friction: Annotated[float, Field(ge=0, lt=1)] | None = None
-    #: override of the braking friction coefficient of the condition
+    """override of the rolling (brakes-off) friction coefficient of the condition"""
     braking_friction: Annotated[float, Field(ge=0, lt=1.5)] | None = None
-    #: additional or replaced named conditions
+    """override of the braking friction coefficient of the condition"""
     conditions: dict[str, RunwayCondition] = Field(default_factory=dict, max_length=100)
-    #: braking coefficient on a ``wet`` runway: ``far25`` (FAR 25.109(c)(1) curve × anti-skid
-    #: efficiency, capped by the dry coefficient) or ``table`` (the condition's constant value)
+    """additional or replaced named conditions"""
     wet_braking: Literal["far25", "table"] = "far25"
+    """braking coefficient on a ``wet`` runway: ``far25`` (FAR 25.109(c)(1) curve × anti-skid efficiency, capped by
+    the dry coefficient) or ``table`` (the condition's constant value)
+    """
 
 
 class Criteria(Strict):
     """Certification criteria (FAR 25.113 defaults)."""
 
-    #: screen height above the take-off surface, FAR 25.113(a)
     screen_height: PositiveLength = "35 ft"  # type: ignore[assignment]
-    #: factor on the all-engines distance, FAR 25.113(a)(2)
+    """screen height above the take-off surface, FAR 25.113(a)"""
     tod_aeo_factor: Annotated[float, Field(ge=1, le=2)] = TOD_AEO_FACTOR
+    """factor on the all-engines distance, FAR 25.113(a)(2)"""
 
 
 class RampElevator(Strict):
     """Ramp from 0 to the rotation deflection δeR over the ramp time, starting at VR (thesis §3.3)."""
 
     law: Literal["ramp"] = "ramp"
-    #: δeR, positive nose-up pitch command
+    """selects the ramp law; may be omitted (the default law)"""
     deflection: Angle
+    """δeR, positive nose-up pitch command"""
     ramp_time: PositiveTime = "1 s"  # type: ignore[assignment]
+    """time of the ramp from 0 to δeR"""
 
 
 class OscillationWindow(Strict):
     """Window of the oscillation measure A = ∫ (dVz/dt)² dt (thesis eq 3.16), times after lift-off."""
 
-    #: t1 − t_LOF: after the initial response
     start: Time = "4 s"  # type: ignore[assignment]
-    #: t2 − t_LOF; default: start + 1.5 phugoid periods (Lanchester, π √2 V_LOF / g)
+    """t1 − t_LOF: after the initial response"""
     end: PositiveTime | None = None
+    """t2 − t_LOF; default: start + 1.5 phugoid periods (Lanchester, π √2 V_LOF / g)"""
 
     @model_validator(mode="after")
     def _ordered(self) -> OscillationWindow:
@@ -433,15 +485,19 @@ class TwoStageElevator(Strict):
     minimise A over ``window`` (the given values, if any, start the search)."""
 
     law: Literal["two_stage"]
-    #: δeR, positive nose-up pitch command
+    """selects the two-stage manoeuvre (thesis §3.3-3.4)"""
     deflection: Angle
+    """δeR, positive nose-up pitch command"""
     ramp_time: PositiveTime = "1 s"  # type: ignore[assignment]
-    #: τd: time from lift-off to the start of the second ramp
+    """time of the ramps of the elevator (slope δeR / ramp_time)"""
     hold_after_liftoff: Time | None = None
-    #: δef: final (climb) deflection
+    """τd: time from lift-off to the start of the second ramp"""
     final_deflection: Angle | None = None
+    """δef: final (climb) deflection"""
     optimise: bool = False
+    """true: τd and δef minimise the oscillation measure A over window (thesis §3.4)"""
     window: OscillationWindow = Field(default_factory=OscillationWindow)
+    """window of the oscillation measure A (eq 3.16 [Bianchi-MSc]) for optimise: true"""
 
     @model_validator(mode="after")
     def _parameters(self) -> TwoStageElevator:
@@ -456,13 +512,15 @@ class PrescribedPitchElevator(Strict):
     elevator recovered by inverse dynamics (thesis §3.5, eqs 3.17-3.19)."""
 
     law: Literal["prescribed_pitch"]
-    #: δeR of the rotation ramp
+    """selects the prescribed-pitch law (thesis §3.5)"""
     deflection: Angle
+    """δeR of the rotation ramp"""
     ramp_time: PositiveTime = "1 s"  # type: ignore[assignment]
-    #: ``trigonometric`` (eq 3.17) or ``polynomial`` (4th order, eq 3.18)
+    """time of the rotation ramp from 0 to δeR"""
     shape: Literal["trigonometric", "polynomial"] = "polynomial"
-    #: T: time from lift-off to the steady attitude
+    """``trigonometric`` (eq 3.17) or ``polynomial`` (4th order, eq 3.18)"""
     settle_time: PositiveTime = "5 s"  # type: ignore[assignment]
+    """T: time from lift-off to the steady attitude"""
 
 
 class RotationTechniqueElevator(Strict):
@@ -472,32 +530,37 @@ class RotationTechniqueElevator(Strict):
     of the steady climb at the target speed; V2 defaults to the FAR 25.107(b) minimum."""
 
     law: Literal["rotation_technique"]
-    #: δeR of the open-loop ramp that the thesis studies (elevator optimisation, rotation study) fly
+    """selects the closed-loop pilot of the certification technique ([AC25-7D])"""
     deflection: Angle
-    #: build-up time of the pitch-rate command (and the studies' ramp time)
+    """δeR of the open-loop ramp that the thesis studies (elevator optimisation, rotation study) fly"""
     ramp_time: PositiveTime = "1 s"  # type: ignore[assignment]
-    #: commanded rotation rate
+    """build-up time of the pitch-rate command (and the studies' ramp time)"""
     pitch_rate: Annotated[Q, QuantitySpec("1 / [time]", "3 deg/s", positive=True, hi="10 deg/s",
                                           description="pitch rate with unit (deg/s)")] = "3 deg/s"  # type: ignore[assignment]
-    #: target attitudes (default: the steady-climb attitude at the target speed)
+    """commanded rotation rate"""
     target_attitude_aeo: PositiveAngle | None = None
+    """target pitch attitude all engines operating; default the steady-climb attitude at V2 + speed_increment_aeo"""
     target_attitude_oei: PositiveAngle | None = None
-    #: margin below the tail-strike attitude that the rotation never commands beyond
+    """target pitch attitude one engine out; default the steady-climb attitude at V2"""
     tail_strike_margin: NonNegativeAngle = "2 deg"  # type: ignore[assignment]
-    #: V2 (CAS) to fly one engine out; default max(1.13 VSR, 1.10 VMCA), FAR 25.107(b)
+    """margin below the tail-strike attitude that the rotation never commands beyond"""
     v2: PositiveSpeed | None = None
-    #: all-engines target speed over V2
+    """V2 (CAS) to fly one engine out; default max(1.13 VSR, 1.10 VMCA), FAR 25.107(b)"""
     speed_increment_aeo: Annotated[Q, QuantitySpec("[length] / [time]", "10 kt", nonnegative=True, hi="60 kt",
                                                    description="speed increment with unit (kt)")] = "10 kt"  # type: ignore[assignment]
-    #: elevator stops (positive nose-up) and rate limit
+    """all-engines target speed over V2"""
     max_deflection: PositiveAngle = "25 deg"  # type: ignore[assignment]
+    """nose-up elevator stop"""
     min_deflection: Angle = "-15 deg"  # type: ignore[assignment]
+    """nose-down elevator stop (negative)"""
     max_rate: Annotated[Q, QuantitySpec("1 / [time]", "30 deg/s", positive=True, hi="200 deg/s",
                                         description="elevator rate with unit (deg/s)")] = "30 deg/s"  # type: ignore[assignment]
-    #: crossover frequency of the pilot's attitude loop and closed-loop damping ratio
+    """elevator rate limit"""
     bandwidth: Annotated[Q, QuantitySpec("1 / [time]", "2.5 rad/s", positive=True, hi="20 rad/s",
                                          description="frequency with unit (rad/s)")] = "2.5 rad/s"  # type: ignore[assignment]
+    """crossover frequency ω_n of the pilot's attitude loop (gain K_θ = I ω_n² / M_δ)"""
     damping: Annotated[float, Field(gt=0.3, le=2)] = 0.8
+    """damping ratio ζ of the pilot's closed attitude loop, e.g. 0.8"""
 
 
 def _elevator_law(v: Any) -> str:
@@ -516,15 +579,16 @@ Elevator = Annotated[Annotated[RampElevator, Tag("ramp")] | Annotated[TwoStageEl
 class Pilot(Strict):
     """Take-off technique: rotation speed and elevator input."""
 
-    #: VR as a calibrated airspeed
     rotation_speed: PositiveSpeed | None = None
-    #: VR as a ratio to the 1-g stall speed VS1g (used when rotation_speed is not given)
+    """VR as a calibrated airspeed"""
     rotation_speed_ratio: Annotated[float, Field(ge=0.9, le=2)] | None = None
-    #: VR determined by the analysis: ``far25_minimum``, the lowest VR meeting FAR 25.107(e)(1)(ii)-(iv)
-    #: with the case's elevator law
+    """VR as a ratio to the 1-g stall speed VS1g (used when rotation_speed is not given)"""
     rotation_speed_schedule: Literal["far25_minimum"] | None = None
-    #: elevator law: ``ramp`` (default), ``two_stage``, ``prescribed_pitch`` or ``rotation_technique``
+    """VR determined by the analysis: ``far25_minimum``, the lowest VR meeting FAR 25.107(e)(1)(ii)-(iv) with the
+    case's elevator law
+    """
     elevator: Elevator
+    """elevator law: ``ramp`` (default), ``two_stage``, ``prescribed_pitch`` or ``rotation_technique``"""
 
     @model_validator(mode="after")
     def _one_rotation_speed(self) -> Pilot:
@@ -539,104 +603,131 @@ class Solver(Strict):
     """Integrator settings (scipy.integrate.solve_ivp)."""
 
     method: Literal["RK45", "DOP853", "Radau", "LSODA"] = "DOP853"
+    """integrator: DOP853 (default; the compiled kernel), or RK45, Radau, LSODA of scipy.integrate.solve_ivp"""
     rtol: Annotated[float, Field(ge=1e-12, lt=1e-2)] = 1e-8
+    """relative tolerance of the integrator, e.g. 1e-8"""
     atol: Annotated[float, Field(ge=1e-12, lt=1e-2)] = 1e-8
-    #: longest simulated time of one take-off before it is declared not completed
+    """absolute tolerance of the integrator (SI states), e.g. 1e-8"""
     max_time: MaxTime = "300 s"  # type: ignore[assignment]
-    #: spacing of the output samples of the trajectory tables (≥ 1 ms)
+    """longest simulated time of one take-off before it is declared not completed"""
     output_interval: OutputInterval = "0.05 s"  # type: ignore[assignment]
-    #: budget of right-hand-side evaluations of one simulation (a take-off takes about 3 000):
-    #: past it the simulation ends with outcome ``timeout``
+    """spacing of the output samples of the trajectory tables (≥ 1 ms)"""
     max_evaluations: Annotated[int, Field(ge=100, le=10**9)] = 2_000_000
-    #: wall-time budget of one simulation: past it the outcome is ``timeout``
+    """budget of right-hand-side evaluations of one simulation (a take-off takes about 3 000): past it the simulation
+    ends with outcome ``timeout``
+    """
     max_wall_time: WallTime = "60 s"  # type: ignore[assignment]
+    """wall-time budget of one simulation: past it the outcome is ``timeout``"""
 
 
 class AnalysisStep(Strict):
     """One entry of ``analyses:``: a registered step name and its options."""
 
     step: Annotated[str, Field(max_length=100)]
+    """name of a registered analysis, e.g. 'balanced_field'"""
     options: dict[str, Any] = Field(default_factory=dict)
+    """options of the analysis (validated by the analysis itself; key paths analyses[i].options.<key> in errors);
+    default none
+    """
 
 
 class EngineFailure(Strict):
     """Critical-engine failure of the continued and rejected take-off (FAR 25.107(a), 25.111(a)(2))."""
 
-    #: time from VEF to the pilot's first action, V1 (FAR 25.107(a)(2)); 1 s is the AFM-expansion
-    #: minimum of AC 25-7 [R: recalled, verify in AC 25-7D para 11]
     recognition_time: Time = "1 s"  # type: ignore[assignment]
-    #: simplified problems: the engine fails at V1 (recognition time 0)
+    """time from VEF to the pilot's first action, V1 (FAR 25.107(a)(2)); 1 s is the AFM-expansion minimum of AC 25-7
+    [R: recalled, verify in AC 25-7D para 11]
+    """
     failure_at_v1: bool = False
+    """true for simplified (textbook) problems: the engine fails at V1 itself, no recognition time"""
     failed_engines: Annotated[int, Field(ge=1, le=7)] = 1
-    #: drag coefficient of one windmilling engine on S; default none (no published value)
+    """number of engines that fail at VEF (1 for FAR 25.107; more for studies); less than aircraft.engines.count"""
     windmilling_drag: Annotated[float, Field(ge=0, le=1)] = 0.0
+    """drag coefficient of one windmilling (failed) engine on the reference area S; default 0 (no published value)"""
 
 
 class RejectedTakeoff(Strict):
     """Accelerate-stop technique (FAR 25.109, AMC 25.101(h)(3)); defaults give no credit for
     spoilers or reverse thrust and take every action at V1."""
 
-    #: demonstrated delays after V1 of the pilot actions (AMC 25.101(h)(3))
     throttle_delay: Time = "0 s"  # type: ignore[assignment]
+    """demonstrated delays after V1 of the pilot actions (AMC 25.101(h)(3))"""
     brake_delay: Time = "0 s"  # type: ignore[assignment]
     spoiler_delay: Time = "0 s"  # type: ignore[assignment]
-    #: simplified problems: every action at V1 (overrides the delays)
     instantaneous: bool = False
-    #: pilot actions beyond the third; AMC 25.101(h)(3): +1 s each (2 s if it needs a command to
-    #: another crew member, give that as extra_action_time)
+    """simplified problems: every action at V1 (overrides the delays)"""
     extra_actions: Annotated[int, Field(ge=0, le=20)] = 0
+    """pilot actions beyond the third; AMC 25.101(h)(3): +1 s each (2 s if it needs a command to another crew member,
+    give that as extra_action_time)
+    """
     extra_action_time: Time = "1 s"  # type: ignore[assignment]
-    #: the distance of 2 s at V1, FAR 25.109(a)(1)(iv), (a)(2)(iii); off for simplified problems
     two_second_allowance: bool = True
-    #: idle thrust over take-off thrust; FAST-OAD's rejected take-off uses 7 % [P-sec]
+    """the distance of 2 s at V1, FAR 25.109(a)(1)(iv), (a)(2)(iii); off for simplified problems"""
     idle_thrust: Annotated[float, Field(ge=0, lt=1)] = 0.07
-    #: simplified problems: thrust cut to zero at the throttle action (idle_thrust = 0)
+    """idle thrust over take-off thrust; FAST-OAD's rejected take-off uses 7 % [P-sec]"""
     thrust_cut_to_zero: bool = False
-    #: drag increment of the deployed spoilers, on S; default no credit
+    """simplified problems: thrust cut to zero at the throttle action (idle_thrust = 0)"""
     spoiler_drag: Annotated[float, Field(ge=0, le=1)] = 0.0
-    #: lift increment of the lift dumpers (≤ 0), on S; default no credit
+    """drag increment of the deployed spoilers, on S; default no credit"""
     lift_dump: Annotated[float, Field(ge=-5, le=0)] = 0.0
-    #: credit reverse thrust on wet runways (FAR 25.109(f)(2)); never on dry (25.109(f)(1))
+    """lift increment of the lift dumpers (≤ 0), on S; default no credit"""
     reverse_thrust: bool = False
-    #: reverse thrust per operating engine over its take-off thrust
+    """credit reverse thrust on wet runways (FAR 25.109(f)(2)); never on dry (25.109(f)(1))"""
     reverse_thrust_fraction: Annotated[float, Field(ge=0, le=1)] = 0.0
-    #: time after V1 at which reverse thrust acts (AMC 25.109(f): demonstrated sequence)
+    """reverse thrust per operating engine over its take-off thrust"""
     reverse_delay: Time = "2 s"  # type: ignore[assignment]
+    """time after V1 at which reverse thrust acts (AMC 25.109(f): demonstrated sequence)"""
 
 
 class V1Solver(Strict):
     """Settings of the V1 / balanced-field solve (scipy brentq on TOD_OEI(VEF) − ASD(VEF))."""
 
-    #: tolerance on VEF
     speed_tolerance: SpeedTolerance = "0.005 m/s"  # type: ignore[assignment]
-    #: points of the BFL chart in addition to the solver's
+    """tolerance on VEF"""
     chart_points: Annotated[int, Field(ge=0, le=50)] = 6
-    #: a fixed decision speed V1 (CAS) instead of the balanced one: the report shows the unbalanced
-    #: TOD_OEI and ASD at it (FAR 25.107(a)(2), 25.109, 25.113); default none (balanced)
+    """points of the BFL chart in addition to the solver's"""
     decision_speed: PositiveSpeed | None = None
+    """a fixed decision speed V1 (CAS) instead of the balanced one: the report shows the unbalanced TOD_OEI and ASD
+    at it (FAR 25.107(a)(2), 25.109, 25.113); default none (balanced)
+    """
 
 
 class Performance(Strict):
     """Engine-out, accelerate-stop and V1/BFL inputs (issue 4 part A)."""
 
     engine_failure: EngineFailure = Field(default_factory=EngineFailure)
+    """critical-engine failure of the continued and rejected take-off (FAR 25.107(a), 25.111(a)(2))"""
     rejected_takeoff: RejectedTakeoff = Field(default_factory=RejectedTakeoff)
+    """accelerate-stop technique: delays, idle thrust, spoilers, reverse thrust (FAR 25.109)"""
     v1_solver: V1Solver = Field(default_factory=V1Solver)
+    """settings of the V1 / balanced-field solve (FAR 25.107(a)(2), 25.109, 25.113)"""
 
 
 class CaseModel(Strict):
     """A take-off case: airplane, runway, criteria, pilot, solver and the analyses to run."""
 
     title: str
+    """title of the case, printed at the top of the report, e.g. 'Airbus A320-200, MTOW, sea level ISA'"""
     description: str = ""
+    """free text about the case (purpose, sources), shown under the title of the report"""
     aircraft: Aircraft
+    """the airplane: mass, geometry, inertia, gear, engines and aerodynamics"""
     runway: Runway = Field(default_factory=Runway)
+    """runway and ambient conditions; default a dry, level sea-level ISA runway without wind"""
     criteria: Criteria = Field(default_factory=Criteria)
+    """certification criteria; default FAR 25.113: 35 ft screen height, 1.15 × TOD_AEO"""
     pilot: Pilot
+    """take-off technique: rotation speed VR and elevator law"""
     solver: Solver = Field(default_factory=Solver)
-    #: engine failure, rejected take-off and V1 solver (FAR 25.107, 25.109)
+    """settings of the time integration of the equations of motion"""
     performance: Performance = Field(default_factory=Performance)
+    """engine failure, rejected take-off and V1 solver (FAR 25.107, 25.109)"""
     analyses: list[AnalysisStep] = Field(default_factory=lambda: [AnalysisStep(step="takeoff_aeo")])
+    """analyses to run, in order (a step name, or {step: name, options: {...}}); dependencies run first. Names:
+    takeoff_aeo, speeds, balanced_field, takeoff_engine_out, accelerate_stop, runway_conditions, tail_clearance,
+    elevator_optimisation, rotation_study, aero_maps, pilot_robustness, sweep, field_length_weight, monte_carlo;
+    default [takeoff_aeo]
+    """
 
     @field_validator("analyses", mode="before")
     @classmethod
@@ -645,6 +736,129 @@ class CaseModel(Strict):
         if isinstance(v, list):
             return [{"step": x} if isinstance(x, str) else x for x in v]
         return v
+
+
+# ---------------------------------------------------------------- JSON schema
+
+JSON_SCHEMA_DIALECT = "https://json-schema.org/draft/2020-12/schema"
+
+
+def case_json_schema() -> dict[str, Any]:
+    """The JSON Schema of case files (``tocert schema``), every property described.
+
+    Each property's description joins its meaning (the field's docstring), the kind of value and
+    its range (``mass with unit (kg, t, lb); between 100 kg and 2000 t``, ``number from 0 to 1``,
+    ``one of 'dry', ...``), its default and an example; the schema itself keeps ``default``,
+    ``examples`` and the bounds as keywords, which editors (yaml-language-server) show and check.
+    """
+    schema = CaseModel.model_json_schema()
+    for obj in [schema, *schema.get("$defs", {}).values()]:
+        if "description" in obj:
+            obj["description"] = " ".join(obj["description"].split())
+        for prop in obj.get("properties", {}).values():
+            prop["description"] = _property_description(prop)
+    _drop_kind(schema)
+    analyses = schema["properties"]["analyses"]  # ``- takeoff_aeo`` is short for ``- {step: takeoff_aeo}``
+    analyses["items"] = {"anyOf": [{"type": "string", "maxLength": 100, "description": "name of an analysis run"
+                                    " with its default options, e.g. 'balanced_field'"}, analyses["items"]]}
+    for obj in [schema, *schema.get("$defs", {}).values()]:
+        for name, prop in obj.get("properties", {}).items():
+            obj["properties"][name] = _sourced(prop)
+    schema.setdefault("$defs", {})[SOURCED_VALUE] = {
+        "type": "object",
+        "description": "a value with its provenance: {value: 77, unit: t, source: '... [key]', class: secondary}",
+        "properties": {
+            "value": {"description": "the number (or text) of the value", "type": ["number", "string", "boolean"]},
+            "unit": {"description": "unit of a physical value, e.g. 't', 'm^2', 'kt'", "type": "string"},
+            "source": {"description": "where the value comes from, citing docs/references.md by key", "type": "string"},
+            "class": {"description": "provenance class: 'published', 'secondary' or 'estimate'",
+                      "enum": ["published", "secondary", "estimate"]},
+        },
+        "required": ["value"],
+        "additionalProperties": False,
+    }
+    return {"$schema": JSON_SCHEMA_DIALECT, **schema}
+
+
+#: name of the ``$defs`` entry of a ``{value, unit, source, class}`` mapping (any leaf value of a
+#: case may be given so; :func:`tocert.case.loader.load_case` strips the provenance)
+SOURCED_VALUE = "SourcedValue"
+_LEAF_TYPES = ("string", "number", "integer", "boolean", "null")
+
+
+def _is_leaf(node: dict[str, Any]) -> bool:
+    if "anyOf" in node:
+        return all(_is_leaf(o) for o in node["anyOf"])
+    return "enum" in node or node.get("type") in _LEAF_TYPES
+
+
+def _sourced(prop: dict[str, Any]) -> dict[str, Any]:
+    """A leaf property (not a discriminator) that also accepts a :data:`SOURCED_VALUE` mapping;
+    a list of leaves whose items do."""
+    ref = {"$ref": f"#/$defs/{SOURCED_VALUE}"}
+    if prop.get("type") == "array" and isinstance(prop.get("items"), dict) and _is_leaf(prop["items"]):
+        items = prop["items"]
+        prop["items"] = {"anyOf": [*items["anyOf"], ref]} if "anyOf" in items else {"anyOf": [items, ref]}
+        return prop
+    if "const" in prop or not _is_leaf(prop):
+        return prop
+    outer = {k: prop.pop(k) for k in ("title", "description", "default") if k in prop}
+    members = prop.pop("anyOf") if "anyOf" in prop else [prop] if prop else []
+    return {**outer, "anyOf": [*members, ref]}
+
+
+def schema_text() -> str:
+    """:func:`case_json_schema` as the text of ``docs/tocert-case.schema.json`` (2-space indent,
+    UTF-8 characters as they are, final newline): the committed file is this text byte for byte."""
+    return json.dumps(case_json_schema(), indent=2, ensure_ascii=False) + "\n"
+
+
+def _property_description(prop: dict[str, Any]) -> str:
+    meaning = " ".join(str(prop.get("description", "")).split())
+    options = [prop, *prop.get("anyOf", [])]
+    kind = next((o[KIND_KEY] for o in options if KIND_KEY in o), None) or _plain_kind(prop)
+    parts = [meaning] if meaning and meaning != kind else []
+    if kind:
+        parts.append(kind)
+    if "default" in prop:
+        d = prop["default"]
+        if d is None:
+            if "optional" not in meaning:
+                parts.append("optional")
+        elif not isinstance(d, (dict, list)) or d:
+            parts.append(f"default {d!r}" if isinstance(d, str) else f"default {json.dumps(d)}")
+    examples = next((o["examples"] for o in options if o.get("examples")), None)
+    if examples and "e.g." not in meaning:
+        parts.append("e.g. " + ", ".join(repr(e) if isinstance(e, str) else json.dumps(e) for e in examples))
+    return "; ".join(parts)
+
+
+def _plain_kind(prop: dict[str, Any]) -> str:
+    """Kind of a value that is not a physical quantity: enum, number with bounds, flag, list…"""
+    options = [o for o in [prop, *prop.get("anyOf", [])] if o.get("type") != "null"]
+    o = options[1] if len(options) > 1 and "type" not in prop else options[0]
+    if "const" in o:
+        return f"the text {o['const']!r}"
+    if "enum" in o:
+        return "one of " + ", ".join(repr(e) for e in o["enum"])
+    kind = {"number": "number", "integer": "whole number", "boolean": "true or false", "string": "text",
+            "array": "list", "object": "mapping"}.get(o.get("type", ""), "")
+    low = ("≥ " if "minimum" in o else "> ") + f"{o.get('minimum', o.get('exclusiveMinimum'))}" \
+        if "minimum" in o or "exclusiveMinimum" in o else ""
+    high = ("≤ " if "maximum" in o else "< ") + f"{o.get('maximum', o.get('exclusiveMaximum'))}" \
+        if "maximum" in o or "exclusiveMaximum" in o else ""
+    bounds = " and ".join(x for x in (low, high) if x)
+    return f"{kind} {bounds}".strip() if kind else ""
+
+
+def _drop_kind(node: Any) -> None:
+    if isinstance(node, dict):
+        node.pop(KIND_KEY, None)
+        for v in node.values():
+            _drop_kind(v)
+    elif isinstance(node, list):
+        for v in node:
+            _drop_kind(v)
 
 
 # ---------------------------------------------------------------- checks across fields
