@@ -802,7 +802,7 @@ def _sourced(prop: dict[str, Any]) -> dict[str, Any]:
         return prop
     if "const" in prop or not _is_leaf(prop):
         return prop
-    outer = {k: prop.pop(k) for k in ("title", "description", "default") if k in prop}
+    outer: dict[str, Any] = {k: prop.pop(k) for k in ("title", "description", "default") if k in prop}
     members = prop.pop("anyOf") if "anyOf" in prop else [prop] if prop else []
     return {**outer, "anyOf": [*members, ref]}
 
