@@ -246,10 +246,10 @@ def bench_avl(case_path: Path) -> None:
     from tocert.case.build import build_aero
 
     case = load_case(case_path.resolve())  # absolute: the geometry is found from the temporary folder
-    here = os.getcwd()
+    before = os.environ.get("TOCERT_CACHE_DIR")
     tmp = tempfile.mkdtemp(prefix="tocert-bench-avl-")
     try:
-        os.chdir(tmp)  # the AVL map cache is .tocert-cache/aero relative to the working directory
+        os.environ["TOCERT_CACHE_DIR"] = tmp  # an empty cache folder (tocert.cachedir): a cold build
         t0 = time.perf_counter()
         build_aero(case)
         cold = time.perf_counter() - t0
@@ -257,7 +257,10 @@ def bench_avl(case_path: Path) -> None:
         build_aero(case)
         warm = time.perf_counter() - t0
     finally:
-        os.chdir(here)
+        if before is None:
+            os.environ.pop("TOCERT_CACHE_DIR", None)
+        else:
+            os.environ["TOCERT_CACHE_DIR"] = before
         shutil.rmtree(tmp, ignore_errors=True)
     print(f"{case_path.name}: AVL maps cold {cold:.2f} s, cached {warm * 1e3:.1f} ms (once per worker when cached)")
 

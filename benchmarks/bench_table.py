@@ -15,7 +15,7 @@ temporary folder), else the numbers measured on f3f22d5 (recorded below, with th
 ``compare`` runs ``cases/comparison_ms1_a320.yaml`` in a temporary working folder (its own empty
 caches, HTML and PDF): cold, nothing cached, both cases are simulated in full (sweeps included),
 which is what every ``compare`` did before the result cache; warm, right after, the two cases are
-read from ``.tocert-cache/results/``, as after a ``tocert run`` of both (minimum of
+read from the result cache (``<cache folder>/results/``), as after a ``tocert run`` of both (minimum of
 ``--compare-repeat`` runs). Wall-clock time, with
 the process' CPU time next to it. The machine's load average is printed: on a shared machine,
 read the numbers against it.
@@ -55,6 +55,7 @@ def _run(args: list[str], tree: Path, cwd: Path | None = None, check: bool = Tru
     ``cwd`` or else ``tree`` itself)."""
     env = {**os.environ, "PYTHONPATH": str(tree)}
     env.pop("TOCERT_NO_CACHE", None)
+    env["TOCERT_CACHE_DIR"] = str((cwd or tree) / ".tocert-cache")  # caches of the working folder, as before
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     res = subprocess.run([sys.executable, "-m", "tocert.cli", *args], cwd=cwd or tree, env=env, check=False,

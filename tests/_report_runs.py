@@ -2,7 +2,7 @@
 
 Every test that needs the full run of a shipped case asks :func:`shipped_run` for it, so that each
 shipped case is simulated once per session (the session has a result cache of its own, see
-``conftest.session_result_cache``: a later ``compare`` of shipped cases reads their results from
+``conftest.session_cache``: a later ``compare`` of shipped cases reads their results from
 it). Tests of wiring use reduced cases (``conftest.reduced_case``).
 """
 

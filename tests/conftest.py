@@ -1,10 +1,13 @@
 """Shared test fixtures: a textbook airplane case (constant thrust, linear lift, constant μ, fixed ρ),
-reduced shipped cases, and a result cache of the test session's own."""
+reduced shipped cases, and a cache folder of the test session's own."""
 
 from __future__ import annotations
 
+import atexit
 import copy
+import os
 import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -12,6 +15,31 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 CASES = ROOT / "cases"
+
+
+def _session_cache() -> Path:
+    """The cache folder of this test session (``TOCERT_CACHE_DIR``, :mod:`tocert.cachedir`), set
+    before tocert is imported: no test reads or writes the user's cache folder.
+
+    Results, study points and unit definitions start empty in every session. The AVL maps
+    (content-keyed, ~45 s to build cold) are shared by the session's tests and, through a link to
+    the checkout's git-ignored ``.tocert-cache/aero``, with the next session; without that folder
+    (a read-only checkout) they stay in the session's folder.
+    """
+    root = Path(tempfile.mkdtemp(prefix="tocert-test-cache-"))
+    atexit.register(shutil.rmtree, root, ignore_errors=True)
+    shared = ROOT / ".tocert-cache" / "aero"
+    try:
+        shared.mkdir(parents=True, exist_ok=True)
+        if os.access(shared, os.W_OK):
+            (root / "aero").symlink_to(shared, target_is_directory=True)
+    except OSError:
+        pass
+    return root
+
+
+SESSION_CACHE = _session_cache()
+os.environ["TOCERT_CACHE_DIR"] = str(SESSION_CACHE)
 
 TEXTBOOK = {
     "title": "Textbook twin jet: constant thrust, linear lift, constant friction, fixed density",
@@ -41,20 +69,15 @@ def textbook() -> dict:
     return copy.deepcopy(TEXTBOOK)
 
 
-@pytest.fixture(scope="session", autouse=True)
-def session_result_cache(tmp_path_factory) -> Path:
-    """The result cache (:mod:`tocert.cache`) of this test session, in its temporary folder.
+@pytest.fixture(scope="session")
+def session_cache() -> Path:
+    """The cache folder of this test session (see :func:`_session_cache`).
 
-    Every session computes each case afresh (no entry of an earlier session or of the working
-    directory's ``.tocert-cache/`` is read), and a case run twice in one session (a shipped case
-    by the report tests, then by the comparison) is simulated once.
+    Every session computes each case afresh (no result of an earlier session or of the user's
+    cache is read), and a case run twice in one session (a shipped case by the report tests, then
+    by the comparison) is simulated once.
     """
-    import tocert.cache
-
-    root = tmp_path_factory.mktemp("tocert-cache")
-    previous, tocert.cache.DEFAULT_ROOT = tocert.cache.DEFAULT_ROOT, root
-    yield root
-    tocert.cache.DEFAULT_ROOT = previous
+    return SESSION_CACHE
 
 
 def reduced_case(tmp_path: Path, name: str = "a320_200.yaml", analyses: list | None = None,

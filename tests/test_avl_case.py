@@ -42,7 +42,6 @@ def test_avl_case_takes_off_and_ground_effect_shortens_the_ground_roll(tmp_path,
     path, is shorter than out of ground effect (thesis §6.8, table 6.5 compares the segments).
     Out of ground effect the same elevator input ends in a tail strike (less nose-down CM): the
     outcome is reported, not raised."""
-    monkeypatch.chdir(tmp_path)  # AVL cache under tmp_path
     results = {}
     for ige in (True, False):
         raw, path = _coarse_case(tmp_path, ige)

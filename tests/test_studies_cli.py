@@ -25,7 +25,7 @@ SWEEP = {"step": "sweep", "options": {"name": "weight", "outputs": ["TOD_AEO", "
 
 
 def test_sweep_writes_csv_parquet_figure_and_uses_the_cache(tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("TOCERT_CACHE_DIR", str(tmp_path / "cache"))  # a point cache of this test alone
     case = _case(tmp_path, ["takeoff_aeo", SWEEP])
     res = CliRunner().invoke(main, ["sweep", case, "-o", str(tmp_path / "out")], catch_exceptions=False)
     assert res.exit_code == 0, res.output
@@ -38,7 +38,7 @@ def test_sweep_writes_csv_parquet_figure_and_uses_the_cache(tmp_path, monkeypatc
     assert (d / "sweep_weight.png").read_bytes()[:4] == b"\x89PNG"
     summary = json.loads((d / "studies.json").read_text())
     assert summary["studies"]["sweep_weight"]["points"] == 3
-    assert len(list((tmp_path / ".tocert-cache" / "points").glob("*/*.json"))) == 3
+    assert len(list((tmp_path / "cache" / "points").glob("*/*.json"))) == 3
     again = CliRunner().invoke(main, ["sweep", case, "-o", str(tmp_path / "out")], catch_exceptions=False)
     assert again.exit_code == 0
     pd.testing.assert_frame_equal(pd.read_parquet(d / "sweep_weight.parquet"), pq)

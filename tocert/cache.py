@@ -1,4 +1,4 @@
-"""On-disk cache of analysed cases, keyed by content hash (``.tocert-cache/results/ab/abcd….pickle``).
+"""On-disk cache of analysed cases, keyed by content hash (``<cache root>/results/ab/abcd….pickle``).
 
 ``tocert run`` and ``tocert compare`` run every analysis of a case, sweeps included; a comparison of
 two cases just run would simulate them again. Here the outcome of a case's analyses (its SI
@@ -20,13 +20,13 @@ The key (:func:`case_key`)
     Python and of the libraries that compute or serialise results, the case file's resolved path
     and the SHA-256 of its bytes (its analyses and their options included), and the content of
     the files it references (the AVL geometry). Anything else that changes gives another key; old
-    entries are never read again (delete ``.tocert-cache/`` to reclaim the space).
+    entries are never read again (``tocert cache clear`` reclaims the space).
 
 Integrity
     An entry is ``MAGIC``, an HMAC-SHA256 of the payload and the payload. The HMAC key is a random
-    per-user key in the user cache folder (``<user cache>/tocert/results.key``, mode 0600), so an
-    entry that is truncated, corrupt, or was not written by this user (a ``.tocert-cache/`` that
-    came with a downloaded folder) is never unpickled: it counts as missing, the case is
+    per-user key in the cache folder (``<cache root>/results.key``, mode 0600; the folder is
+    :func:`tocert.cachedir.cache_root`), so an entry that is truncated, corrupt, or was not written
+    by this user (entries copied from elsewhere) is never unpickled: it counts as missing, the case is
     recomputed and the entry rewritten. Entries are written atomically (temporary file, rename).
     Without a usable key folder the cache is off.
 
@@ -60,8 +60,8 @@ __all__ = ["CACHE_FORMAT", "DEFAULT_ROOT", "CachedRun", "ResultCache", "case_key
 
 #: version of the entry layout and of what an entry holds; bump it when either changes
 CACHE_FORMAT = 1
-#: default cache folder, relative to the working directory (git-ignored as ``.tocert-cache/``)
-DEFAULT_ROOT = Path(".tocert-cache")
+#: cache folder overriding :func:`tocert.cachedir.cache_root` (``None``: that folder, read at call time)
+DEFAULT_ROOT: Path | None = None
 #: first bytes of an entry
 MAGIC = b"tocert-results\n"
 #: libraries whose version can change a result or its serialisation
@@ -153,9 +153,9 @@ def _user_key(folder: Path) -> bytes | None:
 
 
 def _key_folder() -> Path:
-    import platformdirs
+    from .cachedir import cache_root
 
-    return platformdirs.user_cache_path("tocert", appauthor=False)
+    return DEFAULT_ROOT if DEFAULT_ROOT is not None else cache_root()
 
 
 class ResultCache:
@@ -163,12 +163,12 @@ class ResultCache:
 
     Parameters
     ----------
-    root : cache folder; entries go to ``root/results/``
-    secret : HMAC key of the entries (default: the per-user key of the user cache folder)
+    root : cache folder; entries go to ``root/results/`` (default :func:`_default_root`)
+    secret : HMAC key of the entries (default: the per-user key of the cache folder)
     """
 
-    def __init__(self, root: str | Path = DEFAULT_ROOT, secret: bytes | None = None) -> None:
-        self.directory = Path(root) / "results"
+    def __init__(self, root: str | Path | None = None, secret: bytes | None = None) -> None:
+        self.directory = Path(_default_root() if root is None else root) / "results"
         self._secret = secret
 
     @property
@@ -252,9 +252,15 @@ def _mac(secret: bytes, payload: bytes) -> bytes:
 def default_cache(use_cache: bool = True, root: str | Path | None = None) -> ResultCache | None:
     """The result cache of a run: ``None`` when ``use_cache`` is false or ``TOCERT_NO_CACHE`` is set.
 
-    ``root`` defaults to :data:`DEFAULT_ROOT` (read at call time).
+    ``root`` defaults to :data:`DEFAULT_ROOT`, else :func:`tocert.cachedir.cache_root` (read at call time).
     """
     if not use_cache or os.environ.get("TOCERT_NO_CACHE", ""):
         return None
-    return ResultCache(DEFAULT_ROOT if root is None else root)
+    return ResultCache(root)
+
+
+def _default_root() -> Path:
+    from .cachedir import cache_root
+
+    return DEFAULT_ROOT if DEFAULT_ROOT is not None else cache_root()
 

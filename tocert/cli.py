@@ -81,7 +81,7 @@ outside_files_option = click.option(
 
 no_cache_option = click.option(
     "--no-cache", is_flag=True,
-    help="Neither read nor write the result and point caches (.tocert-cache/results/, points/): simulate everything.")
+    help="Neither read nor write the result and point caches (see `tocert cache info`): simulate everything.")
 
 
 def output_option(help_text: str | None = None):
@@ -111,9 +111,18 @@ def _import_pint_without_dask() -> None:
 
 @click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(__version__, prog_name="tocert")
-def main() -> None:
+@click.option("--cache-dir", default=None, type=click.Path(file_okay=False, path_type=Path),
+              help="Cache folder (results, study points, AVL maps); default $TOCERT_CACHE_DIR, else the user"
+                   " cache folder. See `tocert cache info`.")
+def main(cache_dir: Path | None) -> None:
     """tocert: take-off performance and FAR/CS-25 certification reports from YAML cases."""
+    import os
     import signal
+
+    if cache_dir is not None:  # the environment carries it to the worker processes too
+        from .cachedir import ENV_VAR
+
+        os.environ[ENV_VAR] = str(cache_dir.expanduser().absolute())
 
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate)
@@ -316,7 +325,7 @@ def aero(case: Path, output: Path, allow_outside_files: bool, debug: bool) -> No
 @click.option("--scheduler", default=None, metavar="ADDRESS",
               help="Dask scheduler address (tcp://host:8786); overrides --workers.")
 @output_option("Folder receiving <case stem>/studies/.")
-@click.option("--no-cache", is_flag=True, help="Neither read nor write the point cache (.tocert-cache/points/).")
+@click.option("--no-cache", is_flag=True, help="Neither read nor write the point cache (see `tocert cache info`).")
 @outside_files_option
 @debug_option
 def sweep(case: Path, workers: int, scheduler: str | None, output: Path, no_cache: bool, allow_outside_files: bool,
@@ -332,6 +341,49 @@ def sweep(case: Path, workers: int, scheduler: str | None, output: Path, no_cach
     for name, n in outcome.tables.items():
         click.echo(f"{name}: {n} points")
     click.echo(f"{case}: studies in {outcome.directory}")
+
+
+@main.group()
+def cache() -> None:
+    """Show or empty the cache folder (analysed cases, study points, AVL maps, unit definitions)."""
+
+
+def _size(n: int) -> str:
+    """``"512 B"``, ``"3.4 MB"``…"""
+    if n < 1000:
+        return f"{n} B"
+    value, prefix = n / 1000, 0
+    while value >= 1000 and prefix < 2:
+        value, prefix = value / 1000, prefix + 1
+    return f"{value:.1f} {('kB', 'MB', 'GB')[prefix]}"
+
+
+@cache.command("info")
+def cache_info() -> None:
+    """Print the cache folder, and the entries and size of each of its caches."""
+    import os
+
+    from .cachedir import CACHE_KINDS, ENV_VAR, cache_root, cache_usage
+
+    root = cache_root()
+    origin = f"${ENV_VAR}" if os.environ.get(ENV_VAR, "").strip() else "user cache folder"
+    click.echo(f"cache folder: {root} ({origin})")
+    usage = cache_usage(root)
+    for u in usage:
+        click.echo(f"  {u.kind + '/':9} {u.files:6d} files {_size(u.bytes):>9}  {CACHE_KINDS[u.kind]}")
+    click.echo(f"  total     {sum(u.files for u in usage):6d} files {_size(sum(u.bytes for u in usage)):>9}")
+    if Path(".tocert-cache").is_dir():
+        click.echo("note: ./.tocert-cache/ (where earlier tocert versions cached) is no longer read; delete it")
+
+
+@cache.command("clear")
+@click.argument("kinds", nargs=-1, type=click.Choice(["results", "points", "aero", "pint"]))
+def cache_clear(kinds: tuple[str, ...]) -> None:
+    """Delete the cached entries of KINDS (results, points, aero, pint; default all of them)."""
+    from .cachedir import CACHE_KINDS, cache_root, clear_cache
+
+    freed = clear_cache(cache_root(), kinds or tuple(CACHE_KINDS))
+    click.echo(f"cleared {', '.join(kinds or CACHE_KINDS)} in {cache_root()}: {_size(freed)} freed")
 
 
 @main.command()

@@ -18,7 +18,6 @@ are not finite are errors with a one-line message.
 from __future__ import annotations
 
 import math
-import os
 import re
 from pathlib import Path
 from typing import Any
@@ -27,16 +26,12 @@ import pint
 
 
 def _registry_cache_folder() -> Path | None:
-    """Folder of pint's cache of its parsed unit definitions (``<user cache>/tocert/pint``), or
-    ``None`` when it cannot be created (the registry is then built from the definitions file)."""
-    import platformdirs  # a dependency of pint
+    """Folder of pint's cache of its parsed unit definitions (``<cache root>/pint``, see
+    :mod:`tocert.cachedir`), or ``None`` when it cannot be created or written (the registry is then
+    built from the definitions file)."""
+    from .cachedir import cache_root, writable_folder
 
-    folder = platformdirs.user_cache_path("tocert", appauthor=False) / "pint"
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return None
-    return folder if os.access(folder, os.W_OK) else None
+    return writable_folder(cache_root() / "pint")
 
 
 def _build_registry() -> pint.UnitRegistry:

@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from ..cachedir import writable_folder
 from .aeromaps import MAP_NAMES, AeroMaps, MapData
 from .avl_geometry import Geometry, avl_input, ground_clearances
 
@@ -336,7 +337,7 @@ def build_aero_maps(
     CL_max: float,
     flap_deg: float | None = None,
     flap_ratio: float | None = None,
-    cache_dir: str | Path | None = Path(".tocert-cache/aero"),
+    cache_dir: str | Path | None = None,
     workers: int = 1,
     in_ground_effect: bool = True,
     blend_length: float | None = None,
@@ -354,7 +355,8 @@ def build_aero_maps(
     CL_max : maximum lift coefficient of the case [-] (AVL has no stall)
     flap_deg : flap deflection [deg] (front flaps; rear = ratio x front), default the file's
     flap_ratio : rear/front flap deflection ratio [-] ([Bianchi-MSc] §5.7), default the file's
-    cache_dir : directory of ``<sha256>.npz`` map files; ``None`` disables the cache
+    cache_dir : directory of ``<sha256>.npz`` map files; ``None`` disables the cache, and so does a
+        directory that cannot be created or written (the maps are then built and not stored)
     workers : processes for the AVL solves (attitudes are split between them)
     in_ground_effect : ``False`` gives the out-of-ground-effect model
     blend_length : height band [m] above the grid over which the maps blend to free air
@@ -380,13 +382,17 @@ def build_aero_maps(
             except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile):  # corrupt or older file: rebuild
                 data = None
     if data is None:
-        log = (Path(cache_dir) if cache_dir is not None else Path(tempfile.gettempdir())) / "avl.log"
+        folder = writable_folder(Path(cache_dir)) if cache_dir is not None else None
+        if folder is None:
+            path = None
+        log = (folder if folder is not None else Path(tempfile.gettempdir())) / "avl.log"
         data = compute_map_data(
             geom, heights_m, pitch_rad, flap_deg=fdeg, flap_ratio=fratio, workers=workers, log_path=log
         )
         data.meta["key"] = key
         if path is not None:
-            data.save(path)
+            with contextlib.suppress(OSError):  # a full disk: the maps are used, not stored
+                data.save(path)
         data.meta["cache_hit"] = False
     return AeroMaps(
         data, CD0=CD0, CL_max=CL_max, in_ground_effect=in_ground_effect, blend_length=blend_length

@@ -119,13 +119,17 @@ def build_aero(case: Case) -> AeroModel:
     return build_aero_maps(
         geom, [to_si(h) for h in ad.heights], [to_si(t) for t in ad.pitch], CD0=ad.CD0, CL_max=ad.CL_max,
         flap_deg=None if ad.flap_deflection is None else float(ad.flap_deflection.to("deg").m),
-        flap_ratio=ad.flap_ratio, in_ground_effect=ad.ground_effect, cache_dir=AERO_CACHE,
+        flap_ratio=ad.flap_ratio, in_ground_effect=ad.ground_effect, cache_dir=aero_cache_dir(),
         workers=min(2, os.cpu_count() or 1),
     )
 
 
-#: where AVL maps are cached (content-hash keyed; a second run does not call AVL)
-AERO_CACHE = Path(".tocert-cache") / "aero"
+def aero_cache_dir() -> Path:
+    """Where AVL maps are cached: ``<cache root>/aero`` (:mod:`tocert.cachedir`; content-hash
+    keyed, so a second run, from any folder, does not call AVL)."""
+    from ..cachedir import cache_root
+
+    return cache_root() / "aero"
 
 
 def _check_geometry_matches_gear(case: Case, geom: Geometry) -> None:

@@ -1,4 +1,4 @@
-"""On-disk cache of point results, keyed by content hash (``.tocert-cache/points/ab/abcd….json``).
+"""On-disk cache of point results, keyed by content hash (``<cache root>/points/ab/abcd….json``).
 
 A result is written as soon as its point completes (atomically: temporary file, then rename), so
 an interrupted study keeps every finished point and a re-run computes only the new ones. Only
@@ -18,8 +18,6 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
-#: default cache folder, relative to the working directory (git-ignored as ``.tocert-cache/``)
-DEFAULT_ROOT = Path(".tocert-cache")
 #: format of the entries; an entry of another version is recomputed
 CACHE_VERSION = 2
 
@@ -35,11 +33,13 @@ class PointCache:
 
     Parameters
     ----------
-    root : cache folder; points go to ``root/points/``
+    root : cache folder; points go to ``root/points/`` (default :func:`tocert.cachedir.cache_root`)
     """
 
-    def __init__(self, root: str | Path = DEFAULT_ROOT) -> None:
-        self.directory = Path(root) / "points"
+    def __init__(self, root: str | Path | None = None) -> None:
+        from ..cachedir import cache_root
+
+        self.directory = Path(cache_root() if root is None else root) / "points"
 
     def path(self, key: str) -> Path:
         return self.directory / key[:2] / f"{key}.json"
@@ -60,17 +60,23 @@ class PointCache:
         return result
 
     def put(self, key: str, result: dict) -> None:
-        """Store ``result`` under ``key`` (no-op for results that are not ``ok``)."""
+        """Store ``result`` under ``key`` (no-op for results that are not ``ok``, and when the
+        folder cannot be written: the cache is an optimisation, never an error)."""
         if result.get("status") != "ok":
             return
         p = self.path(key)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=f".{key[:8]}.", suffix=".tmp", dir=p.parent)
+        try:
+            p.parent.mkdir(parents=True, exist_ok=True)
+            fd, tmp = tempfile.mkstemp(prefix=f".{key[:8]}.", suffix=".tmp", dir=p.parent)
+        except OSError:
+            return
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as fh:
                 json.dump({"key": key, "version": CACHE_VERSION, "sha256": result_digest(result), "result": result},
                           fh, allow_nan=True, sort_keys=True)
             os.replace(tmp, p)
+        except OSError:  # disk full, folder made read-only meanwhile
+            Path(tmp).unlink(missing_ok=True)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)
             raise

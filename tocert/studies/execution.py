@@ -32,7 +32,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from ..progress import Progress, ProgressSink
-from .cache import DEFAULT_ROOT, PointCache
+from .cache import PointCache
 
 #: the result type of a study's point function
 R = TypeVar("R")
@@ -166,7 +166,7 @@ class ExecutionSettings:
     ----------
     workers : local processes; 1 runs in-process
     scheduler : address of a Dask scheduler (``tcp://host:8786``); overrides ``workers``
-    cache_root : cache folder (``.tocert-cache`` in the working directory by default)
+    cache_root : cache folder; ``None``: :func:`tocert.cachedir.cache_root`
     use_cache : read and write the point cache
     progress : progress callback (the CLI's rich bar); ``None``: the step's status messages
     lean : lean study points (:class:`tocert.studies.points.PointFactory`): the swept values
@@ -178,7 +178,7 @@ class ExecutionSettings:
 
     workers: int = 1
     scheduler: str | None = None
-    cache_root: Path = DEFAULT_ROOT
+    cache_root: Path | None = None
     use_cache: bool = True
     progress: ProgressSink | None = None
     lean: bool = True
