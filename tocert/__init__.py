@@ -4,6 +4,35 @@ A case file (YAML, every number with a unit) goes in; a traceable take-off certi
 comes out. The numerical core (:mod:`tocert.airplane`, :mod:`tocert.dynamics`,
 :mod:`tocert.performance`) works in SI floats; pint quantities live only at the boundary
 (:mod:`tocert.units`, :mod:`tocert.case`, :mod:`tocert.api`, :mod:`tocert.report`).
+
+From Python (a notebook, a script)::
+
+    import tocert
+    case = tocert.load_case("cases/a320_200.yaml").with_values({"aircraft.mass": "70 t"})
+    result = tocert.run_case(case, analyses=["balanced_field"])
+    result.quantities["BFL"].to("ft"), result.findings, result.trajectories["AEO"]
+    result.report("reports")
+
+See :mod:`tocert.library`.
 """
 
 __version__ = "0.1.0"
+
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from .library import Findings, Result, load_case, run_case
+
+__all__ = ["Findings", "Result", "__version__", "load_case", "run_case"]
+
+#: the public API (:mod:`tocert.library`), imported on first use: ``import tocert`` stays light and
+#: the command line starts fast
+_LAZY = ("Findings", "Result", "load_case", "run_case")
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        from . import library
+
+        return getattr(library, name)
+    raise AttributeError(f"module 'tocert' has no attribute {name!r}")

@@ -27,6 +27,7 @@ __all__ = [
     "FORMATS",
     "CompareOutcome",
     "RunOutcome",
+    "analyse_case",
     "build_aero_outputs",
     "compare_cases",
     "planned_steps",
@@ -62,16 +63,31 @@ def validate_case(path: str | Path, *, allow_outside_files: bool = False) -> Cas
     ``allow_outside_files`` accepts file references (the AVL geometry) outside the case file's
     folder tree (``--allow-outside-files``: the user's choice, never the case file's).
     """
-    from .case.build import build_environment, build_step_options
     from .case.loader import load_case
+
+    return _checked(load_case(path, allow_outside_files=allow_outside_files))
+
+
+def _checked(case: Case) -> Case:
+    """``case`` after the checks beyond its schema: analysis names, runway conditions, step options."""
+    from .case.build import build_environment, build_step_options
     from .studies.run import check_analyses
 
-    case = load_case(path, allow_outside_files=allow_outside_files)
     check_analyses(case)
-
     build_environment(case)  # runway condition names
     build_step_options(case)  # options of the pipeline steps
     return case
+
+
+def analyse_case(case: Case, progress: ProgressSink | None = None, *, use_cache: bool = True) -> Context:
+    """The analysed pipeline context of a validated case (from the result cache when it holds it);
+    no report is written. ``progress`` is told when each analysis starts (label: the case file name).
+    """
+    _checked(case)
+    stages = Stages(progress, total=len(planned_steps(case)), label=case.path.name)
+    ctx = _run_analyses(case, stages, use_cache=use_cache)
+    stages.finish()
+    return ctx
 
 
 def planned_steps(case: Case) -> list[str]:

@@ -10,10 +10,12 @@ its folder tree.
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import hashlib
 import os
 import stat
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -80,6 +82,34 @@ class Case:
     @property
     def stem(self) -> str:
         return self.path.stem
+
+    def with_values(self, changes: Mapping[str, Any]) -> Case:
+        """A new case, validated like a case file, with the values at the key paths of ``changes``.
+
+        ``case.with_values({"aircraft.mass": "70 t", "runway.temperature": "ISA+15 K"})``: a value
+        is written as in a case file (a string with a unit, a number, a mapping) or is a pint
+        Quantity; ``{"analyses": ["balanced_field"]}`` replaces the analyses. The new case keeps
+        the file path (its geometry references resolve the same), not the file's SHA-256: it is
+        never read from or stored in the result cache. The provenance of a changed value is dropped.
+
+        Raises
+        ------
+        CaseError
+            For a bad value or key path, naming the key path, as loading a file would.
+        """
+        from .keypaths import KeyPathError, model_to_raw, set_in
+
+        raw = model_to_raw(self.model)
+        for path, value in changes.items():
+            try:
+                raw = set_in(raw, path, value)
+            except KeyPathError as exc:
+                raise CaseError(str(self.path), str(path), str(exc)) from None
+        new = case_from_dict(raw, name=str(self.path), path=self.path, allow_outside_files=self.allow_outside_files)
+        changed = tuple(str(p) for p in changes)
+        kept = {k: v for k, v in self.provenance.items()
+                if not any(k == p or k.startswith((p + ".", p + "[")) for p in changed)}
+        return dataclasses.replace(new, provenance=kept)
 
     def resolve(self, relative: str, key: str = "") -> Path:
         """A path given in the case, relative to the case file's folder and confined to its tree.
