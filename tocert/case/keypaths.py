@@ -3,7 +3,7 @@
 A study point is the base case with one or more key paths replaced, validated again with
 :func:`tocert.case.loader.case_from_dict`, so a bad value fails exactly as it would in a file. The
 replacement is done either on the *raw* case mapping (strings with units, as in a case file:
-:func:`set_in`), or on the validated model (:func:`splice_case`): the same validation, where the
+:func:`set_in`), or on the validated model (:func:`tocert.case.loader.splice_case`): the same validation, where the
 inputs that did not change go in already validated, so only the changed ones are parsed.
 
 This module is part of the unit border (:mod:`tocert.case`): it gives the serialisations of a
@@ -28,7 +28,6 @@ import pint
 from pydantic import BaseModel
 
 from ..units import si_unit, to_si
-from .loader import Case, case_from_dict
 
 _PART = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]")
 
@@ -234,26 +233,6 @@ def splice_data(model: BaseModel, changes: dict[str, Any]) -> dict | None:
             return None
         node[last] = value
     return data
-
-
-def splice_case(case: Case, changes: dict[str, Any]) -> Case | None:
-    """``case`` with the inputs at the key paths of ``changes`` replaced by raw values, validated by
-    :func:`~tocert.case.loader.case_from_dict` like a case file (the other inputs go in validated).
-
-    The result has the values of :func:`~tocert.case.loader.case_from_dict` of the raw mapping of
-    ``case`` with the same replacements (:func:`model_to_raw`, :func:`set_in`): the unchanged
-    values are the validated ones, which their raw strings parse back to bit for bit. ``None``
-    when :func:`splice_data` cannot splice a change.
-
-    Raises
-    ------
-    CaseError
-        For a bad new value, as the validation of the raw mapping would.
-    """
-    data = splice_data(case.model, changes)
-    if data is None:
-        return None
-    return case_from_dict(data, name=str(case.path), path=case.path, allow_outside_files=case.allow_outside_files)
 
 
 def canonical_update(new: Any, old: Any, old_canonical: Any) -> Any:

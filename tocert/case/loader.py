@@ -425,6 +425,29 @@ def case_from_dict(data: Any, *, name: str = "<case>", sha256: str = "", path: P
     return case
 
 
+def splice_case(case: Case, changes: dict[str, Any]) -> Case | None:
+    """``case`` with the inputs at the key paths of ``changes`` replaced by raw values, validated by
+    :func:`~tocert.case.loader.case_from_dict` like a case file (the other inputs go in validated).
+
+    The result has the values of :func:`~tocert.case.loader.case_from_dict` of the raw mapping of
+    ``case`` with the same replacements (:func:`~tocert.case.keypaths.model_to_raw`,
+    :func:`~tocert.case.keypaths.set_in`): the unchanged values are the validated ones, which their
+    raw strings parse back to bit for bit. ``None``
+    when :func:`~tocert.case.keypaths.splice_data` cannot splice a change.
+
+    Raises
+    ------
+    CaseError
+        For a bad new value, as the validation of the raw mapping would.
+    """
+    from .keypaths import splice_data
+
+    data = splice_data(case.model, changes)
+    if data is None:
+        return None
+    return case_from_dict(data, name=str(case.path), path=case.path, allow_outside_files=case.allow_outside_files)
+
+
 def _check_references(case: Case, name: str) -> None:
     """The files a case refers to exist, are regular files and lie in its folder tree."""
     geometry = getattr(case.model.aircraft.aerodynamics, "geometry", None)

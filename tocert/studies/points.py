@@ -10,7 +10,7 @@ A study makes its points with a :class:`PointFactory`. By default the points are
 
 * the base case is validated and its SI problem built once (per study in the main process, per
   worker process in a pool or on Dask), and each point applies its changes to them: the changed
-  inputs are validated alone (:func:`~tocert.case.keypaths.splice_case`) and only the parts of
+  inputs are validated alone (:func:`~tocert.case.loader.splice_case`) and only the parts of
   the problem they feed are rebuilt (:func:`~tocert.case.build.derive_problem`), with the result
   of the full re-validation and build, which stays the fallback and names every input error;
 * a point computes only what its outputs need (:func:`lean_problem`): no BFL chart points, no
@@ -44,9 +44,8 @@ from ..case.keypaths import (
     canonical_update,
     model_to_raw,
     set_in,
-    splice_case,
 )
-from ..case.loader import Case, CaseError, case_from_dict
+from ..case.loader import Case, CaseError, case_from_dict, splice_case
 from ..case.problem import Problem
 from .execution import current_session
 
@@ -256,7 +255,7 @@ class PointFactory:
 
     Notes
     -----
-    A lean point's changes are validated alone (:func:`~tocert.case.keypaths.splice_case`: the
+    A lean point's changes are validated alone (:func:`~tocert.case.loader.splice_case`: the
     unchanged inputs go in validated) and its content hash reuses the canonical data of the inputs
     it shares with the base case: the case values, the hash and the errors are those of the full
     re-validation of the point's raw mapping (:func:`make_point`), which remains the path of every
