@@ -18,21 +18,20 @@ See :mod:`tocert.library`.
 
 __version__ = "0.1.0"
 
-from typing import TYPE_CHECKING, Any
-
-if TYPE_CHECKING:
-    from .library import Findings, Result, load_case, run_case
+from typing import Any
 
 __all__ = ["Findings", "Result", "__version__", "load_case", "run_case"]
 
 #: the public API (:mod:`tocert.library`), imported on first use: ``import tocert`` stays light and
-#: the command line starts fast
+#: the command line starts fast. By name (importlib), not an import statement: every module reading
+#: ``tocert.__version__`` would otherwise depend on the whole library in the import graph
+#: (``tests/test_studies_layering.py``)
 _LAZY = ("Findings", "Result", "load_case", "run_case")
 
 
 def __getattr__(name: str) -> Any:
     if name in _LAZY:
-        from . import library
+        import importlib
 
-        return getattr(library, name)
+        return getattr(importlib.import_module("tocert.library"), name)
     raise AttributeError(f"module 'tocert' has no attribute {name!r}")
