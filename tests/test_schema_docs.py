@@ -77,3 +77,18 @@ def test_shipped_cases_point_to_the_schema_and_pass_it(case):
     assert [e.message for e in validator.iter_errors(data)] == []
     data["aircraft"]["engines"]["thrust_modle"] = "lapse"  # a misspelt key: the editor flags it too
     assert not validator.is_valid(data)
+
+
+@pytest.mark.parametrize("study", sorted((CASES / "studies").glob("*.yaml")), ids=lambda p: p.stem)
+def test_shipped_studies_point_to_the_schema_and_pass_it(study):
+    """A study (extends: a shipped case) passes the schema without the keys its base gives; a misspelt
+    override key of the study's own top level is flagged."""
+    jsonschema = pytest.importorskip("jsonschema")
+    first = study.read_text(encoding="utf-8").splitlines()[0]
+    assert first == "# yaml-language-server: $schema=../../docs/tocert-case.schema.json"
+    assert (study.parent / "../../docs/tocert-case.schema.json").resolve() == SCHEMA_FILE
+    validator = jsonschema.Draft202012Validator(json.loads(SCHEMA_FILE.read_text(encoding="utf-8")))
+    data = yaml.safe_load(study.read_text(encoding="utf-8"))
+    assert [e.message for e in validator.iter_errors(data)] == []
+    assert not validator.is_valid({**data, "titel": "x"})
+    assert not validator.is_valid({k: v for k, v in data.items() if k != "extends"})  # then aircraft etc. required

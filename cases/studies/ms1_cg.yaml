@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/tocert-case.schema.json
 # Study: CG position of the AVL-map PARSIFAL-MS1, forward to aft ([Bianchi-MSc] §6.7: CG influence). The gear
 # arms and the moment reference of the maps move with the CG (aircraft.cg_shift). No MS1 CG envelope is
 # published: ±0.6 m (about ±19 % of the 3.15 m reference chord) is an estimate of a transport CG range. The base

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/tocert-case.schema.json
 # Study: flap differential rotation between the front and the rear wing of the AVL-map PARSIFAL-MS1
 # ([Bianchi-MSc] §5.7: the rear flap deflection is rear_to_front_ratio x the front deflection). Each ratio is
 # a new set of AVL maps. The base case is the shipped AVL case; its estimates and sources apply.

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/tocert-case.schema.json
 # Study: in and out of ground effect on the AVL-map PARSIFAL-MS1 ([Bianchi-MSc] §6.8, table 6.5 compares the
 # segments in and out of ground effect). The base case is the shipped AVL case; its estimates and sources apply.
 extends: ../prandtlplane_ms1_avl.yaml

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/tocert-case.schema.json
 # Study: take-off technique on the AVL-map PARSIFAL-MS1: the closed-loop certification pilot of the case
 # against the thesis' open-loop laws (ramp, two-stage partially checked manoeuvre optimised, prescribed pitch,
 # [Bianchi-MSc] §3.3-3.5, figs 3.6-3.12), and the VR / δeR map of the open-loop ramp ([Bianchi-MSc] §6.1-6.3).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../../docs/tocert-case.schema.json
 # Study: weight, runway elevation and temperature on the AVL-map PARSIFAL-MS1 ([Bianchi-MSc] §6.4-6.6: weight,
 # altitude and temperature influence). The base case is the shipped AVL case; its estimates and sources apply.
 extends: ../prandtlplane_ms1_avl.yaml

@@ -782,6 +782,17 @@ def case_json_schema() -> dict[str, Any]:
         "required": ["value"],
         "additionalProperties": False,
     }
+    # a study extends a shipped case (tocert.case.loader.load_case): then the base gives what is missing
+    schema["properties"]["extends"] = {
+        "type": "string", "maxLength": 300,
+        "description": "case file this case builds on (a study), in this folder or the one above, e.g. "
+                       "'../prandtlplane_ms1_avl.yaml': its keys apply where this file gives none"}
+    schema["properties"]["set"] = {
+        "type": "object", "additionalProperties": True,
+        "description": "with extends: key paths of the base case to replace, e.g. {aircraft.mass: 70 t}"}
+    required = schema.pop("required", [])
+    schema["if"] = {"not": {"required": ["extends"]}}
+    schema["then"] = {"required": required}
     return {"$schema": JSON_SCHEMA_DIALECT, **schema}
 
 
