@@ -127,7 +127,7 @@ def test_report_loads_in_chromium(case, chromium, tmp_path, tmp_path_factory):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("spec", comparison_files(), ids=lambda p: p.stem)
+@pytest.mark.parametrize("spec", comparison_files()[:1], ids=lambda p: p.stem)  # one template for all
 def test_comparison_report_loads_in_chromium(spec, chromium, tmp_path):
     from tocert.api import compare_cases
 

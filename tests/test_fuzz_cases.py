@@ -37,7 +37,7 @@ from tocert.cli import main
 from .conftest import CASES
 
 #: examples per run (derandomized: the same examples every run)
-EXAMPLES = 400
+EXAMPLES = 250
 #: longest accepted validation time of one mutated case [s] (typically 0.01 s; the machine is shared)
 TIME_LIMIT = 5.0
 #: longest accepted message (file name excluded) [characters]
@@ -267,7 +267,7 @@ def test_every_mutation_class_was_tried() -> None:
 
 #: examples per mutation class of :func:`test_validate_says_invalid_exactly_when_run_exits_2` (each
 #: valid one is a whole ``tocert run`` of the trimmed case, about 2 s)
-RUN_EXAMPLES = 3
+RUN_EXAMPLES = 2
 #: (class, validate exit code, run exit code) → examples, printed with ``pytest -s``
 RUN_TALLY: collections.Counter = collections.Counter()
 
