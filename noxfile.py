@@ -19,7 +19,7 @@ def lint(session: nox.Session) -> None:
 
 @nox.session
 def tests(session: nox.Session) -> None:
-    """The test suite (about 3 min on 2 cores); ``nox -s tests -- -m "not slow"`` skips the full runs
+    """The test suite on every core (about 1.6 min on 2 cores); ``nox -s tests -- -m "not slow"`` skips the full runs
     of the shipped cases (report, regression and browser tests), about 1.5 min."""
     session.install("-e", ".[test]")
     session.run("python", "-m", "pytest", "-n", "auto", *session.posargs)
