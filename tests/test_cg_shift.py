@@ -84,3 +84,17 @@ def test_aft_cg_rotates_earlier_with_the_same_elevator():
         thetas.append(float(f.loc[(f.t - t).abs().idxmin(), "theta"]))
     assert delays[0] > delays[1] > delays[2]
     assert thetas[0] < thetas[1] < thetas[2]
+
+
+def test_aft_cg_range_is_checked_against_the_shifted_cg():
+    """tail_clearance's cg_range moves the CG further aft of the case's shifted CG: beyond the main gear is a
+    one-line input error naming the option, not a crash in the step."""
+    raw = yaml.safe_load((CASES / "a320_200.yaml").read_text())
+    raw["analyses"] = ["takeoff_aeo", {"step": "tail_clearance", "options": {"cg_range": "0.3 m"}}]
+    raw["pilot"].pop("rotation_speed_schedule")
+    raw["pilot"]["rotation_speed_ratio"] = 1.10
+    raw["aircraft"]["cg_shift"] = "0.5 m"  # d_c 0.71 m - 0.5 m = 0.21 m < 0.3 m
+    bad = case_from_dict(raw, name="a320.yaml", path=CASES / "a320_200.yaml")
+    with pytest.raises(CaseError, match="cg_range") as exc:
+        build_problem(bad)
+    assert "\n" not in str(exc.value)

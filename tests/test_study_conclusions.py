@@ -67,4 +67,23 @@ def test_study_index_lists_every_study_with_its_conclusions(tmp_path):
     assert "Requirements not met at the\nbase point: 25.107(e)(3)" in page
     assert 'href="a_study/index.html"' in page
     assert write_study_index(tmp_path).read_text() == page  # reproducible
+    assert "Side by side" not in page  # no comparison beside the folder
+    cmp_dir = tmp_path.parent / "comparison_x"
+    cmp_dir.mkdir(exist_ok=True)
+    (cmp_dir / "summary.json").write_text(json.dumps({"comparison": {"title": "X against Y"},
+                                                       "sentences": ["first.", "Per unit of TOP25, longer."]}))
+    page = write_study_index(tmp_path).read_text()
+    assert 'href="../comparison_x/index.html"' in page and page.index("Per unit of TOP25") < page.index("first.")
     assert main([str(tmp_path / "missing")]) == 2
+
+
+def test_a_gentle_fall_over_many_points_is_a_fall_and_a_zigzag_is_not_monotonic():
+    """0.1 % per step over 10 steps falls 1 %: called a fall, not a rise (each step is within FLAT)."""
+    par, out = [("x [m]", "x", "m")], [("y [m]", "y", "m")]
+    x = [float(i) for i in range(11)]
+    y = [1000.0 * (1 - 0.001 * i) for i in range(11)]
+    (s,) = sweep_conclusions(pd.DataFrame({"x [m]": x, "y [m]": y, "outcome": ["completed"] * 11}), par, out)
+    assert s.startswith("y falls from 1 000 m to 990.0 m (-1.0%)")
+    z = [1000.0, 1010.0, 1001.0, 1012.0]
+    (s,) = sweep_conclusions(pd.DataFrame({"x [m]": x[:4], "y [m]": z, "outcome": ["completed"] * 4}), par, out)
+    assert "not monotonic" in s

@@ -115,14 +115,16 @@ class Case:
                 raw = set_in(raw, path, value)
             except KeyPathError as exc:
                 raise CaseError(str(self.path), str(path), str(exc)) from None
-        new = case_from_dict(raw, name=str(self.path), path=self.path, allow_outside_files=self.allow_outside_files)
+        new = case_from_dict(raw, name=str(self.path), path=self.path, allow_outside_files=self.allow_outside_files,
+                             root=self.root)
         changed = tuple(str(p) for p in changes)
         kept = {k: v for k, v in self.provenance.items()
                 if not any(k == p or k.startswith((p + ".", p + "[")) for p in changed)}
         return dataclasses.replace(new, provenance=kept)
 
     def resolve(self, relative: str, key: str = "") -> Path:
-        """A path given in the case, relative to the case file's folder and confined to its tree.
+        """A path given in the case, relative to the case's folder (:attr:`root` for a case that extends
+        another) and confined to its tree.
 
         Raises
         ------

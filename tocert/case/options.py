@@ -289,7 +289,9 @@ class TailClearanceSettings:
 
 def _tail_clearance(o: TailClearanceOptions, case: Case, index: int | None,
                     table: Mapping[str, tuple[float, float]]) -> TailClearanceSettings:
-    dx, dc = to_si(o.cg_range), to_si(case.model.aircraft.gear.main_gear_aft_of_cg)
+    a = case.model.aircraft
+    # the main-gear arm of the airplane analysed: the case's, less its CG shift (aircraft.cg_shift)
+    dx, dc = to_si(o.cg_range), to_si(a.gear.main_gear_aft_of_cg) - (0.0 if a.cg_shift is None else to_si(a.cg_shift))
     if index is not None and not dx < dc:
         raise option_error(case, index, ("cg_range",),
                            f"cg_range = {dx:g} m puts the CG at or behind the main gear (d_c = {dc:g} m):"

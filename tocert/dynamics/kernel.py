@@ -733,7 +733,9 @@ def rotation_command(t, y, seg, P, LP):
     t_rot = seg[S_TROT]
     if math.isnan(t_rot):
         return rotation_pull(t, LP)
-    trim, off = rotation_trim(y, seg, P)
+    trim, off = 0.0, 0.0
+    if seg[S_PHASE] != GROUND:  # (back on the nose gear after a recontact: the plain PD loop, as the twin)
+        trim, off = rotation_trim(y, seg, P)
     lim = LP[LR_THLIM] + off
     t_lof = seg[S_TLOF]
     bias = 0.0
@@ -748,7 +750,7 @@ def rotation_command(t, y, seg, P, LP):
         u = min(max(tau, 0.0) / t_b, 1.0)
         w, dw = u * u * u * (10.0 + u * (6.0 * u - 15.0)), 30.0 * u * u * (1.0 - u) ** 2 / t_b  # smoother step
         # the reference restarts from the lift-off attitude and rate; the error it had fades out
-        # with the blend, so that δe is continuous at lift-off
+        # with the blend (δe steps only by the difference of the ground and air trims, RotationTechnique)
         bias = (1.0 - w) * (kq * (q_g - q_lof) + kt * (th_g - th_lof))
         v_t = LP[LR_VO] if engine_out else LP[LR_VA]
         th_t = LP[LR_THO] if engine_out else LP[LR_THA]

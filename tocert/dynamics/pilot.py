@@ -435,13 +435,16 @@ class RotationTechnique:
     the tail clearance θ_lim + Δθ_strut + h_gear / l_tail; θ_air is not let below min(θ_lof, θ_T) (a
     slow airplane near the ground is not pitched below its lift-off attitude);
     q_ref = (1 − w) q_lof + (dw/dτ)(θ_air − θ_lof); the tracking error the ground reference had at
-    lift-off, β = (1 − w)[K_q (q_g − ω_lof) + K_θ (θ_g − θ_lof)], fades out with the blend so that δe
-    stays continuous. Gains: :func:`design_gains` ([Etkin1996] §8, [McRuer1974]).
+    lift-off, β = (1 − w)[K_q (q_g − ω_lof) + K_θ (θ_g − θ_lof)], fades out with the blend. δe then
+    steps at lift-off by the difference of the two static trims (main gear: M + (d + μh) F_z = 0; in
+    the air: M = 0), which vanishes with the trimmed main-gear load: 0.005 deg on the A320 and 0.1 deg on
+    the MS1 cases. Back on the nose gear after a recontact the law is the plain PD loop (no trim).
+    Gains: :func:`design_gains` ([Etkin1996] §8, [McRuer1974]).
 
     The elevator *rate* is not an integrator state of the equations of motion: the command is a
-    continuous function of the state and time (no steps at VR, at nose-gear unload or at
-    lift-off); the pull on the runway is rate-limited exactly, after the nose-gear unload the rate
-    is set by the closed-loop dynamics and measured against ``max_rate`` after each take-off
+    continuous function of the state and time (no steps at VR or at the nose-gear unload; at
+    lift-off the small trim step above); the pull on the runway is rate-limited exactly, after the
+    nose-gear unload the rate is set by the closed-loop dynamics and measured against ``max_rate`` after each take-off
     (:func:`elevator_usage`), reported as a plausibility finding. δ_trim and the strut rise
     Δθ_strut need the forces: :func:`tocert.dynamics.kernel.rotation_trim` computes them for the
     kernel and for the equations of motion, which pass them to :meth:`command`.
@@ -562,8 +565,9 @@ class RotationTechnique:
         return s - e * e / (4.0 * b), q * (1.0 - e / (2.0 * b))
 
     def limit_time(self, t_rot: float, offset: float = 0.0) -> float:
-        """Time since VR [s] at which Θ(t − t_rot) reaches θ_lim + ``offset`` (kinks of the capture,
-        compressed-gear limit)."""
+        """Time since VR [s] at which Θ(t − t_rot) reaches θ_lim + ``offset``: the kinks of the capture
+        for a rigid gear. With a strut the limit rises with the unloading and the kinks move with the
+        state; these times are then only step boundaries, the integrator's error control finds the kinks."""
         target = self.attitude_limit + offset
         q, T = self.pitch_rate, self.ramp_time
         if target <= q * T / 2.0:
@@ -603,7 +607,7 @@ class RotationTechnique:
             u = min(max(tau, 0.0) / t_b, 1.0)
             w, dw = u * u * u * (10.0 + u * (6.0 * u - 15.0)), 30.0 * u * u * (1.0 - u) ** 2 / t_b  # smoother step
             # the reference restarts from the lift-off attitude and rate; the error it had fades out
-            # with the blend, so that δe is continuous at lift-off
+            # with the blend (δe steps only by the difference of the ground and air trims)
             bias = (1.0 - w) * (self.k_q * (q_g - q_lof) + self.k_theta * (th_g - th_lof))
             v_t = self.target_speed_oei if engine_out else self.target_speed_aeo
             th_t = self.target_attitude_oei if engine_out else self.target_attitude_aeo

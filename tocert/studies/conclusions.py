@@ -18,6 +18,8 @@ from ..constants import KNOT
 
 #: relative change below which an output is called unchanged over the range
 FLAT = 0.002
+#: relative step below which a step against the trend is numerical noise (solver tolerances)
+NOISE = 1e-4
 
 
 def _fmt(x: float) -> str:
@@ -49,10 +51,11 @@ def curve_sentence(name: str, unit: str, x: Sequence[object], y: np.ndarray, xla
     if float(np.max(y) - np.min(y)) <= FLAT * ref:
         return f"{name} stays at {_fmt(first)}{u} (within {FLAT:.1%}) as {xlabel} goes from {span}."
     d = np.diff(y)
+    noise = NOISE * ref  # a step smaller than this is not a reversal of the trend
     change = f"{(last - first) / abs(first):+.1%}" if first != 0.0 else ""
-    if np.all(d >= -FLAT * ref):
+    if last > first and np.all(d >= -noise):
         return f"{name} rises from {_fmt(first)}{u} to {_fmt(last)}{u} ({change}) as {xlabel} goes from {span}."
-    if np.all(d <= FLAT * ref):
+    if last < first and np.all(d <= noise):
         return f"{name} falls from {_fmt(first)}{u} to {_fmt(last)}{u} ({change}) as {xlabel} goes from {span}."
     i_min, i_max = int(np.argmin(y)), int(np.argmax(y))
     where = (f"lowest, {_fmt(float(y[i_min]))}{u}, at {xlabel} = {_value(x[i_min])}{xu}" if 0 < i_min < len(y) - 1

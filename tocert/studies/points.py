@@ -158,6 +158,8 @@ class Point:
         validated base case and its problem (lean points)
     case_root : the folder the base case's references resolve in when it extends another case
         (:attr:`tocert.case.loader.Case.root`), else ``""``
+    allow_outside_files : the base case's choice (:attr:`tocert.case.loader.Case.allow_outside_files`),
+        kept by the point in every process
     """
 
     kind: str
@@ -171,10 +173,12 @@ class Point:
     lean: bool = False
     template: str = ""
     case_root: str = ""
+    allow_outside_files: bool = False
 
     def validated(self, raw: dict) -> Case:
-        """``raw`` validated as a case at this point's file (and root)."""
+        """``raw`` validated as a case at this point's file (root and outside-files choice)."""
         return case_from_dict(raw, name=self.case_path, path=Path(self.case_path),
+                              allow_outside_files=self.allow_outside_files,
                               root=Path(self.case_root) if self.case_root else None)
 
     @property
@@ -233,7 +237,7 @@ def make_point(base: Case, raw: dict, *, kind: str, steps: list[str], outputs: l
     extra = dict(extra or {})
     key = content_key(case, kind, tuple(steps), tuple(outputs), extra)
     return Point(kind, raw, str(base.path), tuple(steps), tuple(outputs), extra, key,
-                 case_root=str(base.root or "")), case
+                 case_root=str(base.root or ""), allow_outside_files=base.allow_outside_files), case
 
 
 def _touches(changes: dict[str, Any], prefix: str) -> bool:
@@ -292,7 +296,8 @@ class PointFactory:
         raw = dict(self.raw)
         raw["analyses"] = list(self.steps)
         path = self.case.path
-        case = case_from_dict(raw, name=str(path), path=path, root=self.case.root)
+        case = case_from_dict(raw, name=str(path), path=path, root=self.case.root,
+                              allow_outside_files=self.case.allow_outside_files)
         geometry = _geometry_digest(case)
         text = json.dumps({"tocert": __version__, "raw": raw, "path": str(path), "geometry": geometry},
                           sort_keys=True, separators=(",", ":"), allow_nan=True, default=str)
@@ -337,7 +342,7 @@ class PointFactory:
         steps, outputs = tuple(self.steps), tuple(self.outputs)
         key = _key(content, self.kind, steps, outputs, extra, geometry)
         point = Point(self.kind, b.raw, str(self.case.path), steps, outputs, extra, key, dict(changes), True,
-                      b.template, str(self.case.root or ""))
+                      b.template, str(self.case.root or ""), self.case.allow_outside_files)
         return point, case, env
 
 
