@@ -103,6 +103,10 @@ def test_bad_sweep_gives_a_case_error_with_its_key_path(options, path, words):
 
 def test_key_paths():
     assert parse_key_path("analyses[2].options.x") == ("analyses", 2, "options", "x")
+    assert parse_key_path("a[0][1]") == ("a", 0, 1)
+    for bad in ("a[0]b", "a.[0]", ".a", "a..b", "[0].a", "a.b.", "a b"):  # a name, then .name or [index]
+        with pytest.raises(ValueError, match="expected a key path"):
+            parse_key_path(bad)
     raw = {"a": {"b": 1}, "l": [{"x": 1}]}
     out = set_in(raw, "l[0].x", 5)
     assert out["l"][0]["x"] == 5 and raw["l"][0]["x"] == 1  # a copy

@@ -11,6 +11,7 @@ from typing import Any
 __all__ = ["KeyPathError", "format_key_path", "parse_key_path", "set_in"]
 
 _PART = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]")
+_PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*")
 
 
 class KeyPathError(ValueError):
@@ -27,18 +28,10 @@ def parse_key_path(path: str) -> tuple[str | int, ...]:
     """
     if not isinstance(path, str) or not path.strip():
         raise KeyPathError(f"{path!r}: expected a key path such as 'aircraft.mass'")
-    parts: list[str | int] = []
-    pos = 0
     text = path.strip()
-    while pos < len(text):
-        if text[pos] == "." and parts and not isinstance(parts[-1], type(None)):
-            pos += 1
-        m = _PART.match(text, pos)
-        if m is None:
-            raise KeyPathError(f"{path!r}: expected a key path such as 'aircraft.mass' or 'runway.elevation'")
-        parts.append(m.group(1) if m.group(1) is not None else int(m.group(2)))
-        pos = m.end()
-    return tuple(parts)
+    if _PATH.fullmatch(text) is None:  # a name, then ".name" or "[index]" parts ("a[0]b", "a.[0]" are not)
+        raise KeyPathError(f"{path!r}: expected a key path such as 'aircraft.mass' or 'runway.elevation'")
+    return tuple(m.group(1) if m.group(1) is not None else int(m.group(2)) for m in _PART.finditer(text))
 
 
 def format_key_path(parts: tuple[str | int, ...]) -> str:
