@@ -8,7 +8,7 @@ import copy
 import re
 from typing import Any
 
-__all__ = ["KeyPathError", "format_key_path", "parse_key_path", "set_in"]
+__all__ = ["KeyPathError", "format_key_path", "parse_key_path", "replace_values", "set_in"]
 
 _PART = re.compile(r"([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\]")
 _PATH = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(?:\.[A-Za-z_][A-Za-z0-9_]*|\[\d+\])*")
@@ -70,4 +70,12 @@ def set_in(raw: dict, path: str, value: Any) -> dict:
     elif not isinstance(node, dict):
         raise KeyPathError(f"{path!r}: {format_key_path(parts[:-1])} is not a mapping")
     node[last] = value
+    return out
+
+
+def replace_values(raw: dict, changes: dict[str, Any]) -> dict:
+    """``raw`` with each key path of ``changes`` replaced (a copy); :class:`KeyPathError` if impossible."""
+    out = raw
+    for path, value in changes.items():
+        out = set_in(out, path, value)
     return out

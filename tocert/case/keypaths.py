@@ -26,9 +26,9 @@ import pint
 from pydantic import BaseModel
 
 from ..units import si_unit, to_si
-from .keypath_syntax import KeyPathError, format_key_path, parse_key_path, set_in
+from .keypath_syntax import KeyPathError, format_key_path, parse_key_path, replace_values, set_in
 
-__all__ = ["KeyPathError", "format_key_path", "parse_key_path", "set_in"]
+__all__ = ["KeyPathError", "format_key_path", "parse_key_path", "replace_values", "set_in"]
 
 
 

@@ -43,7 +43,7 @@ from ..case.keypaths import (
     canonical,
     canonical_update,
     model_to_raw,
-    set_in,
+    replace_values,
 )
 from ..case.loader import Case, CaseError, case_from_dict, splice_case
 from ..case.problem import Problem
@@ -344,14 +344,6 @@ class PointFactory:
         point = Point(self.kind, b.raw, str(self.case.path), steps, outputs, extra, key, dict(changes), True,
                       b.template, str(self.case.root or ""), self.case.allow_outside_files)
         return point, case, env
-
-
-def replace_values(raw: dict, changes: dict[str, Any]) -> dict:
-    """``raw`` with each key path of ``changes`` replaced (a copy); :class:`KeyPathError` if impossible."""
-    out = raw
-    for path, value in changes.items():
-        out = set_in(out, path, value)
-    return out
 
 
 @dataclass(frozen=True)

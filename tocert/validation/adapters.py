@@ -66,10 +66,9 @@ def case_mapping(case: dict[str, Any] | None, case_file: Path | None,
     if analyses is not None:
         data["analyses"] = list(analyses)
     if changes:
-        from ..case.keypaths import set_in
+        from ..case.keypath_syntax import replace_values
 
-        for key, value in changes.items():
-            data = set_in(data, key, value)
+        data = replace_values(data, changes)
     return data, label, path, sha
 
 
