@@ -382,19 +382,20 @@ def _parse_formats(formats: str) -> tuple[str, ...]:
 @format_option
 @click.option("--title", default=None, help="Title of the comparison (default: from the comparison file or the stems).")
 @click.option("--name", default=None, help="Sub-folder name (default: the comparison file's stem or compare_A_vs_B).")
+@click.option("--workers", "-j", default="auto", show_default=True, type=WorkersType(), metavar="N|auto",
+              help="Local processes for the study points of cases not run before and for drawing the figures;"
+                   " auto: the usable cores; 1: in-process.")
 @no_cache_option
 @outside_files_option
 @debug_option
 def compare(cases: tuple[Path, ...], output: Path, formats: str, title: str | None, name: str | None,
-            no_cache: bool, allow_outside_files: bool, debug: bool) -> None:
+            workers: int, no_cache: bool, allow_outside_files: bool, debug: bool) -> None:
     """Compare CASES side by side (the first is the reference), or run one comparison file.
 
     Writes OUTPUT/<name>/ with index.html, report.pdf and summary.json: tables of distances per
     segment, V-speeds over VS and extremes, overlaid time histories, and the differences in words.
     Cases run before (tocert run) are read from the result cache instead of being simulated again.
     """
-    import contextlib
-
     from .api import compare_cases
     from .case.comparison import is_comparison_file
     from .studies.execution import ExecutionSettings, execution
@@ -405,9 +406,8 @@ def compare(cases: tuple[Path, ...], output: Path, formats: str, title: str | No
                    " otherwise give at least two case files", err=True)
         sys.exit(EXIT_INPUT)
     arg = cases[0] if len(cases) == 1 else list(cases)
-    # the study points of the compared cases run in the default session unless --no-cache
-    points = execution(ExecutionSettings(use_cache=False)) if no_cache else contextlib.nullcontext()
-    with ProgressDisplay() as show, points:
+    # the study points of cases not run before and the figures on --workers processes
+    with ProgressDisplay() as show, execution(ExecutionSettings(workers=workers, use_cache=not no_cache)):
         outcome = _guard(lambda: compare_cases(arg, output, fmts, title=title, name=name, progress=show,
                                                use_cache=not no_cache, allow_outside_files=allow_outside_files),
                          debug)

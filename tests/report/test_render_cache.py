@@ -184,3 +184,18 @@ def test_each_case_keeps_its_own_description():
 def test_renderer_digest_is_stable(tmp_path):
     assert RenderCache(tmp_path).renderer == RenderCache(tmp_path).renderer
 
+
+
+def test_figures_drawn_on_forked_workers_are_the_bytes_drawn_here_in_order():
+    """tocert/report/draw_pool.py: the PNGs of two forked workers are those of this process, in the given order,
+    each counted once as it is done."""
+    from tocert.report.draw_pool import MIN_PARALLEL, draw_all
+
+    draws = [functools.partial(_png, functools.partial(_draw, np.linspace(0, k + 1, 20), f"figure {k}"))
+             for k in range(MIN_PARALLEL + 1)]
+    here = draw_all(draws, 1)
+    counted: list[int] = []
+    forked = draw_all(draws, 2, counted.append)
+    assert forked == here
+    assert len(set(here)) == len(here)  # five different figures: the order is checked, not five copies
+    assert counted == list(range(1, len(draws) + 1))

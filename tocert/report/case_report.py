@@ -202,25 +202,44 @@ def render_figures(items: Iterable[FigureItem], progress: Callable[[str], None] 
     """Draw figures to PNG: one dict per figure with number, anchor id, key (the evidence key of a
     :class:`~tocert.certification.evidence.FigureCaption`, else ``""``), caption, step and PNG bytes.
 
-    ``progress`` is told ``figure k/n`` before each figure is drawn. A figure drawn before from the same
-    data by the same program is read from the render cache (:mod:`tocert.report.render_cache`).
+    A figure drawn before from the same data by the same program is read from the render cache
+    (:mod:`tocert.report.render_cache`); the others are drawn on the run's local workers
+    (:func:`tocert.report.draw_pool.draw_all`, the processes of ``--workers``), ``progress`` told
+    ``figure k/n`` as each is done.
     """
+    from ..studies.execution import current_session
+    from .draw_pool import draw_all
     from .render_cache import render_cache
 
     items = list(items)
     cache = render_cache()
-    if cache is not None:
-        cache.renderer  # noqa: B018  (the rc settings of the renderer's digest: those outside the figures' context)
-    out = []
-    for k, (step, caption, make) in enumerate(items, start=1):
+    keys = [cache.figure_entry(make, figures.FIGURE_DPI) if cache is not None else None for _, _, make in items]
+    pngs = [cache.read(key) if cache is not None else None for key in keys]
+    todo = [k for k, png in enumerate(pngs) if png is None]
+    hits = len(items) - len(todo)
+
+    def told(count: int) -> None:
         if progress:
-            progress(f"figure {k}/{len(items)}")
+            progress(f"figure {hits + count}/{len(items)}")
+
+    if progress and hits:
+        progress(f"figure {hits}/{len(items)} (cached)")
+    drawn = draw_all([_png_of(items[k][2]) for k in todo], current_session().workers, told)
+    for k, png in zip(todo, drawn, strict=True):
+        pngs[k] = png
+        if cache is not None:
+            cache.write(keys[k], png)
+    return [{"number": k, "id": f"fig-{k}-{_slug(caption)}", "key": figure_key(caption), "caption": caption,
+             "step": step, "png": png}
+            for k, ((step, caption, _), png) in enumerate(zip(items, pngs, strict=True), start=1)]
+
+
+def _png_of(make: Callable[[], Any]) -> Callable[[], bytes]:
+    """A function drawing the figure ``make()`` to PNG (:func:`figures.figure_png`), axis offsets off."""
+    def draw() -> bytes:
         with matplotlib.rc_context({"axes.formatter.useoffset": False}):  # no "1e-5+1.09999" axis offsets
-            png = (figures.figure_png(make()) if cache is None else
-                   cache.figure(make, lambda m: figures.figure_png(m()), figures.FIGURE_DPI))
-        out.append({"number": k, "id": f"fig-{k}-{_slug(caption)}", "key": figure_key(caption), "caption": caption,
-                    "step": step, "png": png})
-    return out
+            return figures.figure_png(make())
+    return draw
 
 
 def validation_context(ctx: Context, output: Path | None) -> dict[str, Any]:

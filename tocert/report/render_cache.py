@@ -191,8 +191,27 @@ class RenderCache:
 
     def figure(self, make: Callable[[], Any], draw: Callable[[Any], bytes], dpi: int) -> bytes:
         """The PNG of the figure ``make()``, drawn by ``draw(make)`` only when it is not stored."""
-        key = figure_key(make, dpi, self.renderer) if self._store() is not None else None
-        return self.get_or_make(key, lambda: draw(make))
+        return self.get_or_make(self.figure_entry(make, dpi), lambda: draw(make))
+
+    def figure_entry(self, make: Callable[[], Any], dpi: int) -> str | None:
+        """The key of the figure ``make()`` at ``dpi`` (``None`` when the cache is off or its data cannot be
+        digested): read it with :meth:`read`, store its PNG with :meth:`write`."""
+        return figure_key(make, dpi, self.renderer) if self._store() is not None else None
+
+    def read(self, key: str | None) -> bytes | None:
+        """The bytes of entry ``key`` (``None``: not stored, or no key)."""
+        store = self._store() if key is not None else None
+        data = store.read(key) if store is not None and key is not None else None
+        if data is not None:
+            self.hits += 1
+        return data
+
+    def write(self, key: str | None, data: bytes) -> None:
+        """Store ``data`` under ``key`` (nothing without a key)."""
+        store = self._store() if key is not None else None
+        if store is not None and key is not None:
+            self.misses += 1
+            store.write(key, data)
 
     def document_key(self, template: str, context: Any) -> str | None:
         """The key of a document (``None`` when the cache is off or the context cannot be digested)."""

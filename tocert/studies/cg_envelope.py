@@ -30,8 +30,9 @@ from ..case.options import StrictOptions, option_error, validate_options
 from ..case.problem import Problem
 from ..performance.pitch_budget import nose_gear_load
 from ..pipeline import si
+from .execution import current_session
 from .pitch_authority import _si, check_rotation, far25_case
-from .points import PointFactory, point_inputs
+from .points import Point, PointFactory, point_inputs
 
 #: VMU may rise this much [m/s] at a forward CG before the rotation is said to raise it
 VMU_TOLERANCE = 0.25
@@ -113,13 +114,28 @@ def aft_limit(airplane, env, vr_tas: float, min_nose: float, tol: float) -> tupl
     return limits[name], name
 
 
-def _limits_at(factory: PointFactory, m: float, fwd: float, tol: float, min_nose: float
-               ) -> tuple[dict[str, Any], Problem]:
-    """The row of mass ``m`` [kg] and the problem at the case's CG."""
+@dataclass(frozen=True)
+class _Mass:
+    """One mass of the envelope: its lean point at the case's CG and the searches' inputs (SI)."""
+
+    point: Point
+    mass: float
+    forward_search: float
+    tolerance: float
+    min_nose_gear_load: float
+
+
+def mass_row(task: _Mass) -> tuple[dict[str, Any], str, float]:
+    """The row of one mass, the airplane's name and its MAC [m]. Runs in any worker (plain data in and out)."""
+    row, ref = _limits_at(task.point, task.mass, task.forward_search, task.tolerance, task.min_nose_gear_load)
+    return row, ref.airplane.name, ref.airplane.chord
+
+
+def _limits_at(point: Point, m: float, fwd: float, tol: float, min_nose: float) -> tuple[dict[str, Any], Problem]:
+    """The row of mass ``m`` [kg] (``point``: the lean point at that mass) and the problem at the case's CG."""
 
     def problem_at(dx: float) -> Problem:
-        point, _, _ = factory.make({"aircraft.mass": f"{m!r} kg", "aircraft.cg_shift": f"{dx!r} m"})
-        p = point_inputs(point).problem
+        p = point_inputs(point, {**point.changes, "aircraft.cg_shift": f"{dx!r} m"}).problem
         assert p is not None
         return p
 
@@ -175,10 +191,10 @@ def run_cg_envelope(case: Case, options: dict[str, Any], index: int) -> CGEnvelo
     base = far25_case(case)
     factory = PointFactory(base, kind="cg_envelope", steps=["takeoff_aeo"], outputs=["V_R"])
     case_mass = float(base.model.aircraft.mass.to_base_units().m)
-    rows = []
-    name, mac = "", math.nan
-    for m in masses:
-        row, ref = _limits_at(factory, m, fwd, tol, min_nose)
-        name, mac = ref.airplane.name, ref.airplane.chord
-        rows.append(row)
+    tasks = [_Mass(factory.make({"aircraft.mass": f"{m!r} kg", "aircraft.cg_shift": "0.0 m"})[0], m, fwd, tol,
+                   min_nose) for m in masses]
+    # the masses are independent: on the run's workers (two bisections of about ten rotations each)
+    done = current_session().map(mass_row, tasks, "CG envelope", cached=False)
+    rows = [row for row, _, _ in done]
+    name, mac = (done[-1][1], done[-1][2]) if done else ("", math.nan)
     return CGEnvelope(tuple(rows), mac, case_mass, min_nose, name)

@@ -53,7 +53,7 @@ class InlineExecutor(cf.Executor):
         return future
 
 
-def _ignore_sigint() -> None:
+def ignore_sigint() -> None:
     """Worker initializer: Ctrl-C is the main process's business (clean cancel, cache kept)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
@@ -67,7 +67,7 @@ def process_pool(workers: int, fork: bool = False) -> cf.ProcessPoolExecutor:
     case run, :data:`AUTO`); otherwise the platform's default start method.
     """
     context = multiprocessing.get_context("fork") if fork and can_fork() else None
-    return cf.ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint, mp_context=context)
+    return cf.ProcessPoolExecutor(max_workers=workers, initializer=ignore_sigint, mp_context=context)
 
 
 #: ``ExecutionSettings.workers`` meaning "as many as pay": the usable cores (:func:`auto_workers`) for the

@@ -32,7 +32,8 @@ from ..case.study_inputs import quantity_si
 from ..dynamics.pilot import RotationTechnique
 from ..performance.pitch_budget import budget_sentence
 from ..pipeline import si
-from .points import PointFactory, base_raw, determine_rotation_speed, point_inputs
+from .execution import current_session
+from .points import Point, PointFactory, base_raw, determine_rotation_speed, point_inputs
 
 #: fraction of the commanded pitch rate the rotation must reach [-]
 RATE_FRACTION = 0.95
@@ -275,6 +276,33 @@ def _si(case: Case, index: int, key: str, value: Any, dim: str, example: str, po
         raise option_error(case, index, loc, str(exc)) from None
 
 
+@dataclass(frozen=True)
+class _Cell:
+    """One cell of the pitch-authority grid: its lean point and the bisection's bracket and tolerance [rad]."""
+
+    point: Point
+    thrust_line_above_cg: float
+    cg_shift: float
+    lo: float
+    hi: float
+    tol: float
+
+
+def grid_row(cell: _Cell) -> dict[str, Any]:
+    """The row of one cell (:class:`PitchAuthority`): the required travel, its rotation and TODR. Runs in any
+    worker (plain data in, plain data out)."""
+    inputs = point_inputs(cell.point)
+    problem = inputs.problem
+    assert problem is not None
+    req = required_elevator(problem, cell.lo, cell.hi, cell.tol)
+    todr = takeoff_field_length(inputs.case, req.problem) if math.isfinite(req.delta_e_max) else math.nan
+    c = req.check
+    return {"thrust_line_above_cg": cell.thrust_line_above_cg, "cg_shift": cell.cg_shift,
+            "delta_e_max_required": req.delta_e_max, "rate_peak": c.rate_peak, "rate_mean": c.rate_mean,
+            "pitch_rate": c.pitch_rate, "V_R": c.V_R, "vlof_over_vr": c.vlof_over_vr, "TODR": todr,
+            "n_evaluations": req.n_evaluations}
+
+
 def run_pitch_authority(case: Case, options: dict[str, Any], index: int) -> PitchAuthority:
     """The required elevator travel over the grid of ``options`` (:class:`PitchAuthorityOptions`)."""
     opts = validate_options(PitchAuthorityOptions, options, case, index)
@@ -293,29 +321,15 @@ def run_pitch_authority(case: Case, options: dict[str, Any], index: int) -> Pitc
     if all(abs(z - z_case) > 1e-9 for z in lines):
         lines.append(z_case)
     factory = PointFactory(base, kind="pitch_authority", steps=["takeoff_aeo"], outputs=["V_R"])
-    rows = []
-    problem0 = None
-    for z in lines:
-        for dx in shifts:
-            point, _, _ = factory.make({"aircraft.engines.thrust_line_below_cg": f"{z!r} m",
-                                        "aircraft.cg_shift": f"{dx!r} m"})
-            inputs = point_inputs(point)
-            problem = inputs.problem
-            assert problem is not None
-            if problem0 is None:
-                problem0 = problem
-            req = required_elevator(problem, lo, hi, tol)
-            todr = takeoff_field_length(inputs.case, req.problem) if math.isfinite(req.delta_e_max) else math.nan
-            c = req.check
-            rows.append({"thrust_line_above_cg": -z, "cg_shift": dx, "delta_e_max_required": req.delta_e_max,
-                         "rate_peak": c.rate_peak, "rate_mean": c.rate_mean, "pitch_rate": c.pitch_rate,
-                         "V_R": c.V_R, "vlof_over_vr": c.vlof_over_vr, "TODR": todr,
-                         "n_evaluations": req.n_evaluations})
-    assert problem0 is not None
-    a = problem0.airplane
-    cm_de = a.aero.coefficients(a.gear.hc, 0.0).CM_de
+    cells = [_Cell(factory.make({"aircraft.engines.thrust_line_below_cg": f"{z!r} m",
+                                 "aircraft.cg_shift": f"{dx!r} m"})[0], -z, dx, lo, hi, tol)
+             for z in lines for dx in shifts]
+    # the cells are independent: on the run's workers (a bisection of about ten rotations each)
+    rows = current_session().map(grid_row, cells, "pitch authority", cached=False)
     rows.sort(key=lambda r: (r["cg_shift"], r["thrust_line_above_cg"]))
     own = build_problem(base)
+    a = own.airplane
+    cm_de = a.aero.coefficients(a.gear.hc, 0.0).CM_de  # the case's own, at its CG
     own_check, _ = check_rotation(own)
     vr = own_check.V_R if math.isfinite(own_check.V_R) else own.env.cas(own.procedure.rotation_speed)
     words = (budget_sentence(own.airplane, own.env, own.env.tas(vr), vr, technique(own).max_deflection)
