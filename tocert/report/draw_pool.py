@@ -8,7 +8,8 @@ pickled but the figure's index on the way there and its PNG bytes on the way bac
 process would draw (same program, same data, same rc settings): the bytes do not depend on the worker count.
 
 Where processes cannot be forked (macOS, Windows: :func:`tocert.studies.execution.can_fork`), with one worker,
-or for fewer than :data:`MIN_PARALLEL` figures to draw, they are drawn here, one after the other.
+for fewer than :data:`MIN_PARALLEL` figures to draw, or in a pool's worker (which may not start processes of its
+own), they are drawn here, one after the other.
 """
 
 from __future__ import annotations
@@ -49,7 +50,7 @@ def draw_all(draws: Sequence[Callable[[], bytes]], workers: int,
 
     n = len(draws)
     workers = min(workers, n)
-    if workers < 2 or n < MIN_PARALLEL or not can_fork():
+    if workers < 2 or n < MIN_PARALLEL or not can_fork() or multiprocessing.current_process().daemon:
         out = []
         for k, draw in enumerate(draws, start=1):
             out.append(draw())
