@@ -25,6 +25,7 @@ from ..dynamics.simulate import (
     simulate_accelerate_stop,
     simulate_takeoff,
 )
+from .roots import grid_boundary
 
 #: why V1 is where it is
 BALANCED, LIMITED_VMCG, LIMITED_VR, NO_BALANCE, NOT_POSSIBLE, FIXED = (
@@ -191,7 +192,7 @@ class FieldLengthSolver:
         return pt
 
     def v1_range(self, toda: float, asda: float, tora: float | None = None, vmbe: float | None = None,
-                 iterations: int = 24) -> tuple[float, float, str, str]:
+                 xtol: float = 0.005) -> tuple[float, float, str, str]:
         """The decision speeds a runway allows: (V1_min, V1_max, what sets each), CAS [m/s].
 
         ``TOD_OEI(VEF)`` falls and ``ASD(VEF)`` grows with VEF, so the continued take-off fits the
@@ -199,31 +200,42 @@ class FieldLengthSolver:
         rejected take-off (ASD ≤ ASDA) below another ([14CFR25] 25.107(a), 25.109, 25.113; operating
         limits [14CFR121] 121.189). The V1 of each bound is that VEF's decision speed, then limited by
         VMCG (VEF ≥ VMCG), VR (V1 ≤ VR, 25.107(e)(1)(i)) and VMBE (V1 ≤ VMBE, 25.735). Each bound is
-        found by bisection on VEF over the solver's range (``iterations`` halvings). Returns ``nan``
-        bounds when no V1 fits (the bound that fails named ``"none"``).
+        found on a grid of VEF of ``xtol`` [m/s] over the solver's range (the tolerance of the balanced V1,
+        :meth:`solve`) by regula falsi on the distance margin, on the side that fits: the continued take-off
+        fits from V1_min up, the rejected one up to V1_max. Returns ``nan`` bounds when no V1 fits (the bound
+        that fails named ``"none"``).
         """
         lo = self.vmcg if self.vmcg is not None else self.vef_floor * self.procedure.rotation_speed
         hi = self.vef_for_v1_at_vr()
 
-        def go_fits(vef: float) -> bool:
+        def go_margin(vef: float) -> float:
             p = self.evaluate(vef)
-            return toda >= p.TOD_OEI and (tora is None or tora >= p.TOR_OEI)
+            return min(toda - p.TOD_OEI, math.inf if tora is None else tora - p.TOR_OEI)  # -inf: not completed
+
+        def stop_margin(vef: float) -> float:
+            return asda - self.evaluate(vef).ASD
+
+        def go_fits(vef: float) -> bool:
+            return go_margin(vef) >= 0.0
 
         def stop_fits(vef: float) -> bool:
-            return asda >= self.evaluate(vef).ASD
+            return stop_margin(vef) >= 0.0
 
-        def bisect(ok: Callable[[float], bool], a: float, b: float) -> float:
-            """The boundary between ``ok(a) != ok(b)``."""
-            for _ in range(iterations):
-                m = 0.5 * (a + b)
-                a, b = (m, b) if ok(m) == ok(a) else (a, m)
-            return 0.5 * (a + b)
+        def bisect(margin: Callable[[float], float], a: float, b: float) -> float:
+            """The end of the bracket [a, b] where ``margin`` changes sign, to ``xtol`` on the side where it is not
+            negative: the margin on the grid of ``xtol`` from that side's far end (it fails at ``a`` when it rises,
+            at ``b`` when it falls), closed by regula falsi (:func:`~tocert.performance.roots.grid_boundary`)."""
+            n = max(1, math.ceil((b - a) / xtol))
+            step = (b - a) / n
+            rising = margin(a) < 0.0
+            at = (lambda k: a + k * step) if rising else (lambda k: b - k * step)
+            return at(grid_boundary(lambda k: margin(at(k)), 0, n))
 
         if not go_fits(hi) or not stop_fits(lo):
             return math.nan, math.nan, "none" if not go_fits(hi) else "", "none" if not stop_fits(lo) else ""
         vef_min, why_min = (lo, "VMCG" if self.vmcg is not None else "search floor") if go_fits(lo) else \
-            (bisect(go_fits, lo, hi), "TODA" if tora is None else "TODA/TORA")
-        vef_max, why_max = (hi, "VR") if stop_fits(hi) else (bisect(stop_fits, lo, hi), "ASDA")
+            (bisect(go_margin, lo, hi), "TODA" if tora is None else "TODA/TORA")
+        vef_max, why_max = (hi, "VR") if stop_fits(hi) else (bisect(stop_margin, lo, hi), "ASDA")
         v1_min, v1_max = self.decision_speed(vef_min), self.decision_speed(vef_max)
         if vmbe is not None and v1_max > vmbe:
             v1_max, why_max = vmbe, "VMBE"

@@ -22,6 +22,7 @@ from ..certification.rotation import EARLY_ROTATION_DECREMENT, early_rotation_co
 from ..certification.speeds import VR_OVER_VMCA, RotationCondition, rotation_speed_conditions
 from ..dynamics.pilot import ElevatorLaw
 from ..dynamics.simulate import Procedure, SolverSettings, Trajectory, simulate_takeoff
+from .roots import grid_boundary, secant_root
 from .speeds import minimum_unstick_speed, stall_speed_1g
 
 #: name of the search floor when no condition sets VR (VR = VSR: no rotation below the stall speed)
@@ -30,6 +31,8 @@ FLOOR_VSR = "VR ≥ VSR: search floor"
 NOT_FOUND = "not found"
 #: step [-, of VSR] by which the top of the search range comes down while its take-offs are not completed
 HI_STEP = 0.05
+#: a margin at or below this is a trial VR whose take-offs were not completed (:func:`_far25_search`: −1000)
+NOT_COMPLETED = -1e3 + 1e-6
 
 
 @dataclass(frozen=True)
@@ -308,28 +311,35 @@ def _grid_search(margin: Callable[[float, bool], float], conditions: Callable[[f
     """The search of :func:`far25_minimum_rotation_speed` on the grid ``lo + k xtol`` (k = 0, 1, ...): its
     lowest VR whose margin is not negative, or the ends' outcomes; bracketed from ``hint`` when given.
 
-    A VR found above a band of VRs whose 25.107(e)(3) take-off is not completed is taken below it when the
-    VRs there meet every condition (:func:`_below_band`): a hint above such a band gives the VR of a hint
-    below it."""
+    The sign change is bracketed outward from the hint (first step ``step``, then along the secant of the margins
+    seen, or doubled) and closed on the grid by regula falsi with a bisection safeguard
+    (:func:`tocert.performance.roots.grid_boundary`): the margins are smooth in VR between the kinks where the active
+    condition changes, so a bracket of a few tenths of a m/s closes in two or three take-off pairs. A VR found above
+    a band of VRs whose 25.107(e)(3) take-off is not completed is taken below it when the VRs there meet every
+    condition (:func:`_below_band`): a hint above such a band gives the VR of a hint below it."""
     kmax = math.floor((hi - lo) / xtol + 1e-9)
 
     def grid(k: int) -> float:
         return lo + k * xtol
 
-    def sign(vr: float) -> float:
-        return margin(vr, False)  # its sign only: a failed speed condition spares the 25.107(e)(3) take-off
+    seen: dict[int, float] = {}
 
-    def ok(k: int) -> bool:
-        return sign(grid(k)) >= 0.0
+    def value(k: int) -> float:
+        if k not in seen:
+            seen[k] = margin(grid(k), False)  # its sign decides: a failed speed condition spares the (e)(3) take-off
+        return seen[k]
+
+    def sign(vr: float) -> float:
+        return margin(vr, False)
 
     # bracket: k_bad (margin < 0, or -1 below the floor) < k_good (margin >= 0, or kmax + 1 above the range)
     k = 0 if hint is None else min(max(round((hint - lo) / xtol), 0), kmax)
     width = kmax if hint is None else max(1, round(step / xtol))
-    if ok(k):
+    if value(k) >= 0.0:
         k_good, k_bad = k, -1
         while k_good > 0:
-            k_try = max(0, k_good - width)
-            if not ok(k_try):
+            k_try = max(0, _next_try(seen, k_good, -width))
+            if value(k_try) < 0.0:
                 k_bad = k_try
                 break
             k_good, width = k_try, 2 * width
@@ -339,36 +349,38 @@ def _grid_search(margin: Callable[[float, bool], float], conditions: Callable[[f
     else:
         k_bad, k_good = k, kmax + 1
         while k_bad < kmax:
-            k_try = min(kmax, k_bad + width)
-            if ok(k_try):
+            k_try = min(kmax, _next_try(seen, k_bad, width))
+            if value(k_try) >= 0.0:
                 k_good = k_try
                 break
-            k_bad, width = k_try, 2 * width
+            # doubled, except past a take-off that is not completed (a band of them may end just above)
+            k_bad, width = k_try, width if value(k_try) <= NOT_COMPLETED else 2 * width
         if k_good > kmax:
             return result(math.nan, NOT_FOUND,
                           f"no VR up to {hi:.2f} m/s meets every condition of 25.107(e)(1)")
-    while 1 < k_good - k_bad <= 4:  # a narrow bracket: bisection on the grid
-        k = (k_bad + k_good) // 2
-        k_good, k_bad = (k, k_bad) if ok(k) else (k_good, k)
-    if k_good - k_bad > 1:
-        # Brent's method on the margin between the bracket's ends, then the grid VRs next to its root
-        from scipy.optimize import brentq  # on use: scipy is not imported by a warm run
-        vr = brentq(sign, grid(k_bad), grid(k_good), xtol=xtol)
-        k = min(max(math.ceil((vr - lo) / xtol - 1e-9), k_bad + 1), k_good)
-        if ok(k):
-            k_good = k
-            while k_good - 1 > k_bad and ok(k_good - 1):
-                k_good -= 1
-        else:
-            k_bad = k
-            while k_bad + 1 < k_good and not ok(k_bad + 1):
-                k_bad += 1
-            k_good = k_bad + 1
+    k_good = grid_boundary(value, k_bad, k_good, NOT_COMPLETED)
     vr = grid(round((_below_band(grid(k_good), lo, xtol, speed_margin, sign, step) - lo) / xtol))  # on the grid
     if vr <= lo:
         return result(lo, _floor_reason(conditions(lo), lo, vsr, vmca),
                       "every condition is met already at the lowest VR searched")
     c = conditions(vr)
     assert c is not None
-    how = "bracketed from a neighbouring VR" if hint is not None else "Brent"
+    how = "bracketed from a neighbouring VR" if hint is not None else "regula falsi on the grid"
     return result(vr, _active(c).name, f"lowest VR meeting every condition (grid of {xtol:g} m/s, {how})")
+
+
+def _next_try(seen: dict[int, float], k: int, width: int) -> int:
+    """The next grid index of the outward bracket search from ``k`` (``width`` > 0 upward, < 0 downward): one step
+    past the root of the secant through ``k`` and the nearest index seen on its far side, when the margins rise with
+    VR there and it lies beyond ``k``; else ``k + width``."""
+    other = [j for j in seen if (j > k if width < 0 else j < k)]
+    if other:
+        j = min(other, key=lambda i: abs(i - k))
+        root = secant_root(seen, j, k, NOT_COMPLETED)
+        slope_up = (seen[k] - seen[j]) * (k - j) > 0.0
+        if root is not None and slope_up:
+            if width < 0 and root < k:
+                return min(k - 1, math.floor(root) - 1)
+            if width > 0 and root > k:
+                return max(k + 1, math.ceil(root) + 1)
+    return k + width

@@ -180,6 +180,8 @@ class _Cells:
         self.raw: dict[str, Any] | None = None
         #: the VR last determined at each mass [kg → m/s CAS]: the warm start of the next cell of that mass
         self.vr_by_mass: dict[float, float] = {}
+        #: (mass [kg], VR [m/s CAS]) of the case's own take-off, the warm start when no mass is computed yet
+        self.seed: tuple[float, float] | None = None
         self.n = 0
         mc = case.model.aircraft.minimum_control_speeds
         self.has_vmc = mc is not None and base.vmcg is not None and base.vmca is not None
@@ -247,11 +249,18 @@ class _Cells:
         return values, outcome, geo
 
     def _hint(self, mass: float) -> float | None:
-        """The VR of the nearest mass computed so far, scaled as sqrt(mass) (VR at a constant lift coefficient)."""
+        """A VR near the one of ``mass`` from the masses computed so far: the line through the VRs of the two
+        nearest, or with one the VR of the nearest scaled as sqrt(mass) (VR at a constant lift coefficient)."""
         if not self.vr_by_mass:
-            return None
-        near = min(self.vr_by_mass, key=lambda m: abs(m - mass))
-        return self.vr_by_mass[near] * math.sqrt(mass / near)
+            if self.seed is None:
+                return None
+            m0, vr0 = self.seed
+            return vr0 * math.sqrt(mass / m0)
+        near = sorted(self.vr_by_mass, key=lambda m: abs(m - mass))[:2]
+        if len(near) == 2 and near[0] != near[1]:
+            (m1, v1), (m2, v2) = ((m, self.vr_by_mass[m]) for m in near)
+            return v1 + (v2 - v1) * (mass - m1) / (m2 - m1)
+        return self.vr_by_mass[near[0]] * math.sqrt(mass / near[0])
 
     def _vr(self, problem: Problem) -> Problem:
         if problem.rotation_speed_schedule is None:
@@ -323,6 +332,9 @@ class FlightManual(Step):
             if _air_key(ref_h, temp) not in charted:
                 charted.add(_air_key(ref_h, temp))
                 specs.extend(("schedule", m, ref_h, temp, 0.0, 0.0, cond_ref) for m in s.masses)
+        own = ctx.problem  # its VR resolved as the case's own take-off has it: the first warm start of every task
+        vr0 = own.procedure.rotation_speed
+        seed = (own.airplane.mass, vr0) if base.rotation_speed_schedule is not None and math.isfinite(vr0) else None
         ctx.progress("flight manual: field-length chart, wind and slope corrections")
         # one task per chain of masses at one air, wind, slope and condition (each VR search warm-started from the
         # chain's previous mass only: the same on any number of workers)
@@ -330,7 +342,8 @@ class FlightManual(Step):
         for sp in specs:
             chains.setdefault((sp[0], *sp[2:]), []).append(sp)
         done_cells = _map(ctx, "flight manual: take-off cells",
-                          [_Task(token, case, "cells", tuple(sp[1:] for sp in chain)) for chain in chains.values()])
+                          [_Task(token, case, "cells", tuple(sp[1:] for sp in chain), seed)
+                           for chain in chains.values()])
         results: list[tuple[dict[str, float], str, bool]] = []
         for part, n in done_cells:
             results.extend(part)
@@ -372,9 +385,10 @@ class FlightManual(Step):
                                                   schedules.get(_air_key(ref_h, temp)),
                                                   _field_estimate([c for c in zero if c.condition == cond
                                                                    and _cell_key(c) == _air_key(ref_h, temp)],
-                                                                  declared)))
+                                                                  declared)), seed)
                      for cond, temp in rows]
-            tasks.append(_Task(token, case, "limits", (s, n_eng, low, tol, schedules.get(_air_key(ref_h, ref_t)))))
+            tasks.append(_Task(token, case, "limits", (s, n_eng, low, tol, schedules.get(_air_key(ref_h, ref_t))),
+                               seed))
             done = _map(ctx, "flight manual: RTOW searches", tasks)
             for part, n in done[:-1]:
                 rtow.extend(part)
@@ -476,6 +490,9 @@ class _Task:
     case: Case
     kind: str
     args: tuple
+    #: (mass [kg], VR [m/s CAS]) of the case's own take-off: the warm start of the task's first VR search, scaled
+    #: as sqrt(mass) (``None``: that search brackets from the whole range)
+    seed: tuple[float, float] | None = None
 
 
 #: the cells of the last runs in this process (a pool worker keeps them for all the tasks of a run)
@@ -501,7 +518,8 @@ def _evaluate(task: _Task) -> tuple[Any, int]:
     take-offs only, so that the envelope is the same on any number of workers, bit for bit.
     """
     cells = _worker_cells(task.token, task.case)
-    cells.vr_by_mass.clear()  # the warm starts of this task's own take-offs only
+    cells.vr_by_mass.clear()  # the warm starts of this task's own take-offs only, and of the case's own VR
+    cells.seed = task.seed
     n0 = cells.n
     if task.kind == "cells":
         out: Any = [cells.run(cells.changes(*args)) for args in task.args]
