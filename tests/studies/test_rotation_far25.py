@@ -74,10 +74,10 @@ def test_warm_vr_is_within_the_tolerance_of_the_cold_search_whatever_the_hint(a3
         # on the grid lo + k xtol of the search range
         k = (w.V_R - w.V_R_range[0]) / xtol
         assert abs(k - round(k)) < 1e-6
-    # the hint changes the cost, never the answer
+    # the hint changes the cost, never the answer: a close one costs less than the grid search from the whole range
     assert len({w.V_R for w in warm}) == 1
     close = warm[0]
-    assert close.n_simulations < cold.n_simulations
+    assert close.n_simulations < warm[-1].n_simulations
     assert math.isfinite(close.V_R)
 
 
@@ -145,3 +145,24 @@ def test_a_band_of_failed_early_rotations_does_not_lift_the_vr():
         assert w.found and abs(w.V_R - cold.V_R) <= xtol + 1e-9, (w.V_R, cold.V_R)
         assert all(c.margin >= 0.0 for c in w.conditions)
     assert len({w.V_R for w in warm}) == 1  # the hint changes the cost, never the answer
+
+
+def test_grid_vr_is_the_same_for_every_hint_where_the_early_rotation_fails_in_bands():
+    """A flight-manual cell of the A320 (67 t, sea level, ISA+20, dry) whose 25.107(e)(3) early-rotation take-off does
+    not complete in bands of VR (about 130.1-130.4 and 131.2-131.4 kt): the grid search starts from the boundary of
+    the speed conditions, so every hint gives the same VR, the lowest above that boundary meeting 25.107(e)(3) (a
+    search from a hint found the end of whichever band it met, 130.9 or 131.5 kt)."""
+    from tests.conftest import CASES
+    from tocert.case.build import build_problem
+    from tocert.case.loader import load_case
+    from tocert.steps.flight_manual import _Cells
+
+    case = load_case(CASES / "a320_200.yaml")
+    cells = _Cells(case, build_problem(case))
+    _, p = cells.problem(cells.changes(67000.0, 0.0, ("isa", 20.0), 0.0, 0.0, "dry"))
+    kt = 0.514444
+    found = [_search(p, hint=None if h is None else h * kt, on_grid=True) for h in (None, 126, 130, 130.5, 131.3, 134)]
+    assert len({f.V_R for f in found}) == 1
+    vr = found[0]
+    assert all(c.margin >= 0.0 for c in vr.conditions), "the VR meets every condition"
+    assert 130.6 < vr.V_R / kt < 131.2  # between the two bands, above the speed boundary (~130.7 kt)

@@ -33,6 +33,8 @@ NOT_FOUND = "not found"
 HI_STEP = 0.05
 #: a margin at or below this is a trial VR whose take-offs were not completed (:func:`_far25_search`: −1000)
 NOT_COMPLETED = -1e3 + 1e-6
+#: first step [m/s] of the grid search's bracket of 25.107(e)(3) above the speed boundary (:func:`_grid_search`)
+E3_STEP = 0.05
 
 
 @dataclass(frozen=True)
@@ -308,59 +310,77 @@ def _grid_search(margin: Callable[[float, bool], float], conditions: Callable[[f
                  result: Callable[[float, str, str], RotationSpeedSchedule], lo: float, hi: float, vsr: float,
                  vmca: float | None, xtol: float, hint: float | None, step: float,
                  speed_margin: Callable[[float], float]) -> RotationSpeedSchedule:
-    """The search of :func:`far25_minimum_rotation_speed` on the grid ``lo + k xtol`` (k = 0, 1, ...): its
-    lowest VR whose margin is not negative, or the ends' outcomes; bracketed from ``hint`` when given.
+    """The search of :func:`far25_minimum_rotation_speed` on the grid ``lo + k xtol`` (k = 0, 1, ...), in two stages
+    whose answer does not depend on where the search starts.
 
-    The sign change is bracketed outward from the hint (first step ``step``, then along the secant of the margins
-    seen, or doubled) and closed on the grid by regula falsi with a bisection safeguard
-    (:func:`tocert.performance.roots.grid_boundary`): the margins are smooth in VR between the kinks where the active
-    condition changes, so a bracket of a few tenths of a m/s closes in two or three take-off pairs. A VR found above
-    a band of VRs whose 25.107(e)(3) take-off is not completed is taken below it when the VRs there meet every
-    condition (:func:`_below_band`): a hint above such a band gives the VR of a hint below it."""
+    1. The lowest grid VR meeting the speed conditions of 25.107(e)(1) (their margins rise with VR: one sign
+       change), bracketed outward from ``hint`` (first step ``step``, then along the secant of the margins seen, or
+       doubled; from the whole range without a hint) and closed by regula falsi on the grid
+       (:func:`tocert.performance.roots.grid_boundary`).
+    2. From there, the first VR where 25.107(e)(3) holds too, bracketed upward (first step :data:`E3_STEP`, then
+       along the secant, or doubled) and closed the same way. The early-rotation take-off of 25.107(e)(3) fails to
+       complete in bands of VR (its margin changes sign more than once), so a search from a hint would find the end
+       of whichever band it met: the VR of a cell would depend on the cell computed before it. Starting from the
+       speed boundary, the one place the conditions define, it is the same for any hint, order or worker count.
+    """
     kmax = math.floor((hi - lo) / xtol + 1e-9)
 
     def grid(k: int) -> float:
         return lo + k * xtol
 
-    seen: dict[int, float] = {}
+    speeds: dict[int, float] = {}
 
-    def value(k: int) -> float:
-        if k not in seen:
-            seen[k] = margin(grid(k), False)  # its sign decides: a failed speed condition spares the (e)(3) take-off
-        return seen[k]
+    def speed(k: int) -> float:
+        if k not in speeds:
+            speeds[k] = speed_margin(grid(k))  # the pair of take-offs only (no 25.107(e)(3) take-off)
+        return speeds[k]
 
-    def sign(vr: float) -> float:
-        return margin(vr, False)
+    everys: dict[int, float] = {}
 
-    # bracket: k_bad (margin < 0, or -1 below the floor) < k_good (margin >= 0, or kmax + 1 above the range)
+    def every(k: int) -> float:
+        if k not in everys:
+            everys[k] = margin(grid(k), True)
+        return everys[k]
+
+    # 1. the speed boundary: k_bad (margin < 0, or -1 below the floor) < k_good (margin >= 0)
     k = 0 if hint is None else min(max(round((hint - lo) / xtol), 0), kmax)
     width = kmax if hint is None else max(1, round(step / xtol))
-    if value(k) >= 0.0:
+    if speed(k) >= 0.0:
         k_good, k_bad = k, -1
         while k_good > 0:
-            k_try = max(0, _next_try(seen, k_good, -width))
-            if value(k_try) < 0.0:
+            k_try = max(0, _next_try(speeds, k_good, -width))
+            if speed(k_try) < 0.0:
                 k_bad = k_try
                 break
             k_good, width = k_try, 2 * width
-        if k_bad < 0:
-            return result(lo, _floor_reason(conditions(lo), lo, vsr, vmca),
-                          "every condition is met already at the lowest VR searched")
     else:
         k_bad, k_good = k, kmax + 1
         while k_bad < kmax:
-            k_try = min(kmax, _next_try(seen, k_bad, width))
-            if value(k_try) >= 0.0:
+            k_try = min(kmax, _next_try(speeds, k_bad, width))
+            if speed(k_try) >= 0.0:
                 k_good = k_try
                 break
             # doubled, except past a take-off that is not completed (a band of them may end just above)
-            k_bad, width = k_try, width if value(k_try) <= NOT_COMPLETED else 2 * width
+            k_bad, width = k_try, width if speed(k_try) <= NOT_COMPLETED else 2 * width
         if k_good > kmax:
             return result(math.nan, NOT_FOUND,
-                          f"no VR up to {hi:.2f} m/s meets every condition of 25.107(e)(1)")
-    k_good = grid_boundary(value, k_bad, k_good, NOT_COMPLETED)
-    vr = grid(round((_below_band(grid(k_good), lo, xtol, speed_margin, sign, step) - lo) / xtol))  # on the grid
-    if vr <= lo:
+                          f"no VR up to {hi:.2f} m/s meets the speed conditions of 25.107(e)(1)")
+    k_speed = grid_boundary(speed, k_bad, k_good, NOT_COMPLETED)
+    # 2. the first VR from the speed boundary up where every condition holds (25.107(e)(3) too)
+    k_found = k_speed
+    if every(k_speed) < 0.0:
+        k_bad, width = k_speed, max(1, round(E3_STEP / xtol))
+        while True:
+            if k_bad >= kmax:
+                return result(math.nan, NOT_FOUND, f"no VR up to {hi:.2f} m/s meets 25.107(e)(3) with the speed "
+                                                   "conditions of 25.107(e)(1)")
+            k_try = min(kmax, _next_try(everys, k_bad, width))  # along the secant of the margins from k_speed up
+            if every(k_try) >= 0.0:
+                break
+            k_bad, width = k_try, 2 * width
+        k_found = grid_boundary(every, k_bad, k_try, NOT_COMPLETED)
+    vr = grid(k_found)
+    if k_found == 0:
         return result(lo, _floor_reason(conditions(lo), lo, vsr, vmca),
                       "every condition is met already at the lowest VR searched")
     c = conditions(vr)
