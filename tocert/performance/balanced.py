@@ -221,7 +221,7 @@ class FieldLengthSolver:
         def stop_fits(vef: float) -> bool:
             return stop_margin(vef) >= 0.0
 
-        def bisect(margin: Callable[[float], float], a: float, b: float) -> float:
+        def boundary(margin: Callable[[float], float], a: float, b: float) -> float:
             """The end of the bracket [a, b] where ``margin`` changes sign, to ``xtol`` on the side where it is not
             negative: the margin on the grid of ``xtol`` from that side's far end (it fails at ``a`` when it rises,
             at ``b`` when it falls), closed by regula falsi (:func:`~tocert.performance.roots.grid_boundary`)."""
@@ -234,8 +234,8 @@ class FieldLengthSolver:
         if not go_fits(hi) or not stop_fits(lo):
             return math.nan, math.nan, "none" if not go_fits(hi) else "", "none" if not stop_fits(lo) else ""
         vef_min, why_min = (lo, "VMCG" if self.vmcg is not None else "search floor") if go_fits(lo) else \
-            (bisect(go_margin, lo, hi), "TODA" if tora is None else "TODA/TORA")
-        vef_max, why_max = (hi, "VR") if stop_fits(hi) else (bisect(stop_margin, lo, hi), "ASDA")
+            (boundary(go_margin, lo, hi), "TODA" if tora is None else "TODA/TORA")
+        vef_max, why_max = (hi, "VR") if stop_fits(hi) else (boundary(stop_margin, lo, hi), "ASDA")
         v1_min, v1_max = self.decision_speed(vef_min), self.decision_speed(vef_max)
         if vmbe is not None and v1_max > vmbe:
             v1_max, why_max = vmbe, "VMBE"

@@ -15,8 +15,7 @@ own), they are drawn here, one after the other.
 from __future__ import annotations
 
 import multiprocessing
-from collections.abc import Callable, Sequence
-from typing import Any
+from collections.abc import Callable, Iterable, Sequence
 
 __all__ = ["MIN_PARALLEL", "draw_all"]
 
@@ -51,21 +50,20 @@ def draw_all(draws: Sequence[Callable[[], bytes]], workers: int,
     n = len(draws)
     workers = min(workers, n)
     if workers < 2 or n < MIN_PARALLEL or not can_fork() or multiprocessing.current_process().daemon:
-        out = []
-        for k, draw in enumerate(draws, start=1):
-            out.append(draw())
-            if done:
-                done(k)
-        return out
+        return _collect((draw() for draw in draws), done)
     _PENDING["draws"] = draws
     try:
         with multiprocessing.get_context("fork").Pool(workers, initializer=ignore_sigint) as pool:
-            result: list[Any] = []
-            for k, png in enumerate(pool.imap(_draw, range(n), chunksize=1), start=1):
-                result.append(png)
-                if done:
-                    done(k)
-        return result
+            return _collect(pool.imap(_draw, range(n), chunksize=1), done)
     finally:
         _PENDING.clear()
 
+
+def _collect(pngs: Iterable[bytes], done: Callable[[int], None] | None) -> list[bytes]:
+    """The PNGs as they come, ``done`` told the count after each one."""
+    out: list[bytes] = []
+    for png in pngs:
+        out.append(png)
+        if done:
+            done(len(out))
+    return out

@@ -177,16 +177,10 @@ class RenderCache:
 
     def get_or_make(self, key: str | None, make: Callable[[], bytes]) -> bytes:
         """The bytes of entry ``key``, or ``make()`` (then stored under ``key``); ``key`` ``None``: ``make()``."""
-        store = self._store() if key is not None else None
-        if store is None or key is None:
-            return make()
-        data = store.read(key)
-        if data is not None:
-            self.hits += 1
-            return data
-        self.misses += 1
-        data = make()
-        store.write(key, data)
+        data = self.read(key)
+        if data is None:
+            data = make()
+            self.write(key, data)
         return data
 
     def figure(self, make: Callable[[], Any], draw: Callable[[Any], bytes], dpi: int) -> bytes:
